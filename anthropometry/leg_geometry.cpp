@@ -106,6 +106,11 @@ Legs buildLegs(const LegInputs& in, double ankleX) {
     legs.contacts.push_back({"heel" + sfx, footName, {heelX, hip[1], 0}});
     legs.contacts.push_back({"ball_medial" + sfx, footName, {ankleX + ballDx, hip[1] + medial * footWidth / 2, 0}});
     legs.contacts.push_back({"ball_lateral" + sfx, footName, {ankleX + ballDx, hip[1] - medial * footWidth / 2, 0}});
+    // The sagittal heel-ball-toe layout (Günther & Ruder 2003 use heel, ball and toe points): the
+    // ball on the foot's midline at the metatarsal heads, the toe tip one foot length (Winter 2009)
+    // ahead of the heel. A scenario picks three of these five points per foot (<contact layout>).
+    legs.contacts.push_back({"ball" + sfx, footName, {ankleX + ballDx, hip[1], 0}});
+    legs.contacts.push_back({"toe" + sfx, footName, {heelX + footLength, hip[1], 0}});
   }
   return legs;
 }

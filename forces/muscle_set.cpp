@@ -179,6 +179,17 @@ void MuscleSet::initializeStates(SimTK::State& s, const std::vector<double>& sti
   }
 }
 
+void MuscleSet::initializeStatesAtOptimalLength(SimTK::State& s, const std::vector<double>& stim0) const {
+  SimTK::Vector& z = m_forces.updZ(s);
+  for (int i = 0; i < size(); ++i) {
+    const MuscleElement& m = m_muscles[i];
+    z[m_z0 + 2 * i] = m.activation.kind == ActivationModel::Kind::FirstOrder
+                          ? law::firstOrderSteadyStateActivation(m.activation.first_order, stim0[i])
+                          : stim0[i];
+    z[m_z0 + 2 * i + 1] = 1.0;
+  }
+}
+
 MuscleSignalValues MuscleSet::signals(const SimTK::State& s) const {
   const Evaluation& ev = evaluate(s);
   return MuscleSignalValues{ev.l_ce, ev.v_ce, ev.l_mtc, ev.v_mtc};

@@ -85,6 +85,10 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
   // Sets γ (or q) from `stim0` and l_CE from force equilibrium at the current path lengths (zero
   // velocity). Needs Stage::Velocity; writes the z states.
   void initializeStates(SimTK::State& s, const std::vector<double>& stim0) const;
+  // Sets γ (or q) from `stim0` and l_CE = l_CE,opt for every muscle (the paper's start: with
+  // l_CE,opt + l_SEE,0 = the initial MTC length, every SEE is at its slack length and no muscle
+  // pulls). Writes the z states.
+  void initializeStatesAtOptimalLength(SimTK::State& s, const std::vector<double>& stim0) const;
   MuscleReading read(const SimTK::State& s, int i) const;   // needs Stage::Velocity
   MuscleSignalValues signals(const SimTK::State& s) const;   // needs Stage::Velocity
   int firstZ() const { return int(m_z0); }                   // subsystem-local index of muscle 0's γ

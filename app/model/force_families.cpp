@@ -41,10 +41,11 @@ void addDiscs(Model& M, const std::string& dataDir) {
     d.X_BM = j.X_cranial_M;
     d.law = law::loadDiscLaws(dataDir + "/model/disc_laws.csv", lawVariantName(v));
     d.law.d_trans = sc.discs.damping;
+    if (sc.discs.damping_rot) d.law.d_rot = *sc.discs.damping_rot;
     discs.push_back(d);
   }
   auto* impl = new DiscSet(M.matter, std::move(discs));
-  SimTK::Force::Custom(M.forces, impl);
+  M.disc_force = SimTK::Force::Custom(M.forces, impl).getForceIndex();
   M.discs = impl;
 }
 
@@ -52,7 +53,13 @@ void addContacts(Model& M) {
   if (M.scenario.pelvis_fixed) return;  // nothing touches the ground
   const Scenario& sc = M.scenario;
   std::vector<ContactPointElement> pts;
+  // Three of the anthropometry's five candidate points per foot (Scenario::foot_layout).
+  const std::vector<std::string> layout = sc.foot_layout == "heel-two-balls"
+                                              ? std::vector<std::string>{"heel", "ball_medial", "ball_lateral"}
+                                              : std::vector<std::string>{"heel", "ball", "toe"};
   for (const anthro::ContactPoint& c : M.anthropometry.contacts) {
+    const std::string kind = c.name.substr(0, c.name.rfind('_'));
+    if (std::find(layout.begin(), layout.end(), kind) == layout.end()) continue;
     const anthro::Segment& foot = M.anthropometry.segment(c.body);
     const SimTK::Transform X_GB = poseInGround(foot.origin_G, foot.pitch);
     // The foot's reference pose is the one of an unlocked ankle; a locked ankle rotates the foot
@@ -133,7 +140,9 @@ void preloadContacts(const Model& M, SimTK::State& s) {
 void initializeForceStates(Model& M, SimTK::State& s) {
   if (!M.muscles) return;
   M.system.realize(s, SimTK::Stage::Velocity);
-  M.muscles->initializeStates(s, M.stimulation->initialStimulation(s.getTime()));
+  const std::vector<double> stim0 = M.stimulation->initialStimulation(s.getTime());
+  if (M.scenario.muscle_init == "optimal") M.muscles->initializeStatesAtOptimalLength(s, stim0);
+  else M.muscles->initializeStates(s, stim0);
   M.system.realize(s, SimTK::Stage::Velocity);
   std::vector<double> lce(size_t(M.muscles->size())), lmtc(lce.size());
   for (int i = 0; i < M.muscles->size(); ++i) {

@@ -45,7 +45,7 @@ void addLigaments(Model& M, const std::string& dataDir) {
     lines.push_back(e);
   }
   auto* impl = new LigamentSet(M.matter, std::move(lines));
-  SimTK::Force::Custom(M.forces, impl);
+  M.ligament_force = SimTK::Force::Custom(M.forces, impl).getForceIndex();
   M.ligaments = impl;
 }
 

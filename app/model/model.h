@@ -56,6 +56,9 @@ struct Model {
   LigamentSet* ligaments = nullptr;
   const MuscleSet* muscles = nullptr;
   std::shared_ptr<ScenarioStimulation> stimulation;   // STIM of the muscles (constant + λ-control)
+  // The Simbody force elements of the families above (invalid where a family is absent), for
+  // per-family load sharing (app/simulation/measures.h).
+  SimTK::ForceIndex disc_force, ligament_force, muscle_force;
 
   double total_mass = 0;   // kg, model mass actually built (after mass-set rules)
   double weight() const { return total_mass * gravity.getDefaultMagnitude(); }

@@ -161,10 +161,10 @@ SimTK::State Model::makeInitialState() {
     ligaments->setRestLengths(s);
   }
   if (scenario.spine_equilibrium != "none") {
-    // Muscle forces enter the balance: initialise them at the reference posture first, then again
-    // at the equilibrium posture.
-    initializeForceStates(*this, s);
-    const EquilibriumResult eq = equilibrateSpine(*this, s, scenario.spine_equilibrium == "gravity");
+    // Muscle forces enter the balance: their states are re-solved for every trial posture, so that
+    // the final muscle initialisation below reproduces the ones the equilibrium was found with.
+    const auto prepare = [this](SimTK::State& st) { initializeForceStates(*this, st); };
+    const EquilibriumResult eq = equilibrateSpine(*this, s, scenario.spine_equilibrium == "gravity", 1e-6, 50, prepare);
     if (!eq.converged)
       throw std::runtime_error(scenario.file + ": <initial spine_equilibrium=\"" + scenario.spine_equilibrium +
                                "\">: no equilibrium found (largest residual " + std::to_string(eq.residual) +

@@ -91,7 +91,7 @@ void addMuscles(Model& M, const std::string& dataDir) {
   auto stim = std::make_shared<ScenarioStimulation>(sc, muscles);
   auto* impl = new MuscleSet(M.forces, M.matter, std::move(muscles));
   impl->setStimulationSource(stim);
-  SimTK::Force::Custom(M.forces, impl);
+  M.muscle_force = SimTK::Force::Custom(M.forces, impl).getForceIndex();
   M.muscles = impl;
   M.stimulation = stim;
 }

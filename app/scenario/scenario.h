@@ -24,7 +24,10 @@ std::optional<IntegratorKind> integratorFromString(const std::string& s);
 struct DiscSettings {
   DiscVariant variant = DiscVariant::Nonlinear;      // all levels
   std::map<std::string, DiscVariant> per_level;      // overrides, key "L4L5" etc.
-  double damping = 1.0;                              // d in F(1 + d v) (s/m for translations, s/rad for rotations)
+  double damping = 1.0;                              // d in F(1 + d v) of the translations (s/m), Eq. (6)
+  // d in M(1 + d w) of the rotations (s/rad); unset: data/model/disc_laws.csv's d_rot (the paper
+  // gives none, docs/model.md)
+  std::optional<double> damping_rot;
   std::map<std::string, bool> fused;                 // level -> fused (welded), a "what if" case
 };
 
@@ -100,6 +103,14 @@ struct Scenario {
 
   // contact (App. 8): F = k d (1 + d'/v); friction regularised Coulomb
   double contact_k = 4e5, contact_v = 1.0, contact_mu = 0.8, contact_vslip = 0.01;
+  // Three contact points per foot (§2.5): "heel-ball-toe" (heel, ball on the midline at the
+  // metatarsal heads, toe tip one foot length ahead of the heel: the sagittal layout of Günther &
+  // Ruder 2003) or "heel-two-balls" (heel and the medial and lateral metatarsal heads).
+  std::string foot_layout = "heel-ball-toe";
+  // Initial muscle states: "equilibrium" = l_CE from force equilibrium with the SEE at the initial
+  // posture; "optimal" = l_CE = l_CE,opt, so that every SEE is at its slack length and no muscle
+  // pulls at t = 0 (the paper's start, §2.4, §2.6, Table 6 note).
+  std::string muscle_init = "equilibrium";
 
   IntegratorKind integrator = IntegratorKind::CPodes;
   double accuracy = 1e-4;
@@ -109,6 +120,11 @@ struct Scenario {
   double settle_tolerance = 0.05;   // |sum Fz / (m g) - 1| <= tolerance
   double settle_hold = 1e-3;        // s the criterion must hold
   double settle_max_time = 2.0;     // s; give up settling after this
+  // ... and the body has come to rest: |vertical speed of the whole-body COM| below this bound (m/s)
+  // during the hold. The force sum passes through the band at the fastest point of every bounce
+  // (force = weight <=> zero acceleration), where the COM speed is largest: this excludes that.
+  // (Requiring it of every body's COM instead kept linear-GM's trunk from settling within 2 s.)
+  double settle_max_com_speed = 0.01;
 
   std::vector<StopCondition> stops;
   OutputSettings output;

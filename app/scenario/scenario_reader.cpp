@@ -517,7 +517,7 @@ void Reader::readUpperBody(const XMLElement* e, Scenario& s) const {
 }
 
 void Reader::readDiscs(const XMLElement* e, Scenario& s) const {
-  checkAttributes(e, {"variant", "damping", "fused"});
+  checkAttributes(e, {"variant", "damping", "damping_rot", "fused"});
   Names variants;
   for (DiscVariant v : {DiscVariant::Nonlinear, DiscVariant::LinearGM, DiscVariant::LinearH,
                         DiscVariant::LinearM})
@@ -526,7 +526,8 @@ void Reader::readDiscs(const XMLElement* e, Scenario& s) const {
     return *discVariantFromString(choice(el, "variant", variants, "disc variant", "nonlinear"));
   };
   if (has(e, "variant")) s.discs.variant = variantOf(e);
-  optionalNumber(e, "damping", nonNegative("s/m, s/rad"), s.discs.damping);
+  optionalNumber(e, "damping", nonNegative("s/m"), s.discs.damping);
+  if (has(e, "damping_rot")) s.discs.damping_rot = number(e, "damping_rot", nonNegative("s/rad"));
 
   const Names levels =
       s.upper_body_disc ? concat(kLumbarLevels, {kThoracolumbarLevel}) : kLumbarLevels;
@@ -718,8 +719,9 @@ void Reader::readLambda(const XMLElement* e, Scenario& s) const {
 }
 
 void Reader::readContact(const XMLElement* e, Scenario& s) const {
-  checkAttributes(e, {"k", "v", "mu", "v_slip"});
+  checkAttributes(e, {"k", "v", "mu", "v_slip", "layout"});
   children(e, {});
+  s.foot_layout = choice(e, "layout", {"heel-ball-toe", "heel-two-balls"}, "foot contact layout", s.foot_layout);
   optionalNumber(e, "k", positive("N/m"), s.contact_k);
   optionalNumber(e, "v", positive("m/s"), s.contact_v);
   optionalNumber(e, "mu", closed(0, 5, ""), s.contact_mu);
@@ -727,13 +729,14 @@ void Reader::readContact(const XMLElement* e, Scenario& s) const {
 }
 
 void Reader::readInitial(const XMLElement* e, Scenario& s) const {
-  checkAttributes(e, {"drop_height", "drop_height_mm", "vz", "spine_equilibrium", "contact_preload"});
+  checkAttributes(e, {"drop_height", "drop_height_mm", "vz", "spine_equilibrium", "contact_preload", "muscles"});
   children(e, {});
   if (const auto h = quantity(e, "drop_height", Dim::Length, closed(0, 0.5, "m"))) s.drop_height = *h;
   optionalNumber(e, "vz", closed(-10, 10, "m/s"), s.initial_vz);
   s.spine_equilibrium = choice(e, "spine_equilibrium", {"none", "internal", "gravity"}, "spine equilibrium",
                                s.spine_equilibrium);
   s.contact_preload = boolean(e, "contact_preload", s.contact_preload);
+  s.muscle_init = choice(e, "muscles", {"equilibrium", "optimal"}, "initial muscle state", s.muscle_init);
   if (s.contact_preload && s.drop_height != 0)
     failAt(e, "contact_preload", "contact_preload with a drop height", "drop_height=\"0\" with contact_preload=\"true\"");
 }
@@ -751,9 +754,10 @@ void Reader::readIntegrator(const XMLElement* e, Scenario& s) const {
 }
 
 void Reader::readSettle(const XMLElement* e, Scenario& s) const {
-  checkAttributes(e, {"enabled", "tolerance", "hold", "max_time"});
+  checkAttributes(e, {"enabled", "tolerance", "hold", "max_time", "max_com_speed"});
   children(e, {});
   s.settle = boolean(e, "enabled", true);
+  optionalNumber(e, "max_com_speed", positive("m/s"), s.settle_max_com_speed);
   optionalNumber(e, "tolerance", open(0, 1, ""), s.settle_tolerance);
   optionalNumber(e, "hold", nonNegative("s"), s.settle_hold);
   optionalNumber(e, "max_time", positive("s"), s.settle_max_time);

@@ -61,6 +61,7 @@ std::string formatScenario(const Scenario& s) {
   XMLElement* discs = add(doc, root, "discs");
   set(discs, "variant", toString(s.discs.variant));
   set(discs, "damping", s.discs.damping);
+  if (s.discs.damping_rot) set(discs, "damping_rot", *s.discs.damping_rot);
   std::set<std::string> levels;
   for (const auto& [level, v] : s.discs.per_level) levels.insert(level);
   for (const auto& [level, f] : s.discs.fused) levels.insert(level);
@@ -117,12 +118,14 @@ std::string formatScenario(const Scenario& s) {
   set(contact, "v", s.contact_v);
   set(contact, "mu", s.contact_mu);
   set(contact, "v_slip", s.contact_vslip);
+  set(contact, "layout", s.foot_layout);
 
   XMLElement* initial = add(doc, root, "initial");
   set(initial, "drop_height", s.drop_height);
   set(initial, "vz", s.initial_vz);
   set(initial, "spine_equilibrium", s.spine_equilibrium);
   setBool(initial, "contact_preload", s.contact_preload);
+  set(initial, "muscles", s.muscle_init);
 
   XMLElement* integrator = add(doc, root, "integrator");
   set(integrator, "type", toString(s.integrator));
@@ -134,6 +137,7 @@ std::string formatScenario(const Scenario& s) {
   set(settle, "tolerance", s.settle_tolerance);
   set(settle, "hold", s.settle_hold);
   set(settle, "max_time", s.settle_max_time);
+  set(settle, "max_com_speed", s.settle_max_com_speed);
 
   for (const auto& stop : s.stops) {
     XMLElement* e = add(doc, root, "stop");

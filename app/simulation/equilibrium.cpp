@@ -37,12 +37,25 @@ Eigen::VectorXd spinalForces(const Model& M, SimTK::State& s, const SpinalDofs& 
 
 }  // namespace
 
-EquilibriumResult equilibrateSpine(const Model& M, SimTK::State& s, bool withGravity, double tol, int maxIter) {
+double spinalResidual(const Model& M, const SimTK::State& s0) {
+  SimTK::State s = s0;
+  s.updU() = 0;
+  const SpinalDofs d = spinalDofs(M, s);
+  if (d.u.empty()) return 0;
+  return spinalForces(M, s, d).cwiseAbs().maxCoeff();
+}
+
+EquilibriumResult equilibrateSpine(const Model& M, SimTK::State& s, bool withGravity, double tol, int maxIter,
+                                   const std::function<void(SimTK::State&)>& prepare) {
   EquilibriumResult res;
   const bool gravityWasOn = !M.gravity.isDisabled(s);
   if (!withGravity) M.gravity.disable(s);
   s.updU() = 0;
   const SpinalDofs d = spinalDofs(M, s);
+  auto spinalForces = [&](const Model& model, SimTK::State& st, const SpinalDofs& dofs) {
+    if (prepare) prepare(st);
+    return spine::spinalForces(model, st, dofs);
+  };
   const Eigen::Index n = Eigen::Index(d.q.size());
   const double h = 1e-7;   // finite-difference step in q (m or rad): far below disc deformations
   Eigen::VectorXd f = spinalForces(M, s, d);

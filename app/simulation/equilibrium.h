@@ -5,6 +5,8 @@
 // starts from the posture in which disc forces balance the ligament pre-tension.
 #pragma once
 
+#include <functional>
+
 #include "Simbody.h"
 #include "app/model/model.h"
 
@@ -18,7 +20,16 @@ struct EquilibriumResult {
 
 // Changes the spinal q's of `s` in place. With `withGravity` false the gravity element is
 // disabled while solving (and enabled again afterwards).
+// `prepare` is called on the state before every evaluation of the forces: the muscle states are
+// re-solved there for the trial posture (isometric force equilibrium at that posture), so that
+// posture and muscle states come out consistent and the start is static.
 EquilibriumResult equilibrateSpine(const Model& model, SimTK::State& s, bool withGravity, double tolerance = 1e-6,
-                                   int maxIterations = 50);
+                                   int maxIterations = 50,
+                                   const std::function<void(SimTK::State&)>& prepare = nullptr);
+
+// Largest generalised force (N or N m) on the free spinal coordinates at zero velocity: how far a
+// state is from static equilibrium of the spine (gravity included if enabled). Changes nothing
+// in `s` but its cache.
+double spinalResidual(const Model& model, const SimTK::State& s);
 
 }  // namespace spine

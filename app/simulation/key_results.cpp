@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "app/simulation/measures.h"
 #include "forces/contact_set.h"
@@ -20,11 +21,19 @@ KeyResults::Snapshot KeyResults::take(const SimTK::State& s) const {
   const PostureMeasures pm = calcPosture(M, s);
   sn.lordosis = pm.lordosis;
   sn.flexion = pm.flexion;
+  sn.s1t12 = pm.s1t12;
   if (M.discs)
     for (int i = 0; i < M.discs->size(); ++i) {
       const DiscReading d = M.discs->read(s, i);
       sn.disc[M.discs->element(i).level] = SimTK::Vec4(d.r[2], d.phi[1], d.force[2], d.moment[1]);
     }
+  if (M.discs) {
+    M.system.realize(s, SimTK::Stage::Dynamics);   // the families' forces
+    for (int i = 0; i < M.discs->size(); ++i) {
+      const MomentSharing ms = calcMomentSharing(M, s, M.discs->element(i).level);
+      sn.moments[M.discs->element(i).level] = SimTK::Vec4(ms.gravity, ms.ivd, ms.lig, ms.mtc);
+    }
+  }
   if (M.discs && M.discs->indexOf("L4L5") >= 0) {
     const LoadSharing ls = calcLoadSharing(M, s, "L4L5");
     sn.l4l5Load = SimTK::Vec4(ls.mtc, ls.lig, ls.ivd, ls.total());
@@ -69,6 +78,16 @@ void KeyResults::sample(const SimTK::State& s) {
       for (int k = 0; k < 4; ++k) track("disc_" + kv.first + "_" + names[k], kv.second[k] - v0[k]);
     }
     for (const auto& kv : m_last.groupFnorm) m_groupMax[kv.first] = std::max(m_groupMax[kv.first], kv.second);
+    const double x = -(m_last.lordosis - m_set.lordosis);
+    for (const auto& kv : m_last.disc) {
+      const double y = kv.second[1] - m_set.disc[kv.first][1];
+      LineFit& f = m_ivfe[kv.first];
+      f.n += 1;
+      f.sx += x;
+      f.sy += y;
+      f.sxx += x * x;
+      f.sxy += x * y;
+    }
   }
 }
 
@@ -77,7 +96,13 @@ void KeyResults::markSettled(const SimTK::State& s) {
   m_set = take(s);
   m_settled = true;
   m_minMax.clear();
+  m_ivfe.clear();
   sample(s);   // the ranges include the zero change at t_SET itself
+}
+
+double KeyResults::LineFit::slope() const {
+  const double den = n * sxx - sx * sx;   // 0 for fewer than two distinct x
+  return den > 0 ? (n * sxy - sx * sy) / den : std::numeric_limits<double>::quiet_NaN();
 }
 
 Json KeyResults::summary(double t_set) const {
@@ -109,6 +134,8 @@ Json KeyResults::summary(double t_set) const {
     j["flexion_set_deg"] = m_set.flexion * deg;
     j["delta_lordosis_deg"] = (m_last.lordosis - m_set.lordosis) * deg;
     j["delta_flexion_deg"] = (m_last.flexion - m_set.flexion) * deg;
+    j["s1t12_set_deg"] = m_set.s1t12 * deg;
+    j["s1t12_end_deg"] = m_last.s1t12 * deg;
     auto range = [&](const std::string& k) {
       auto it = m_minMax.find(k);
       return it == m_minMax.end() ? 0.0 : it->second.second - it->second.first;
@@ -131,6 +158,18 @@ Json KeyResults::summary(double t_set) const {
       l["range_phiy_deg"] = range("disc_" + kv.first + "_phiy") * deg;
       l["range_Fz_N"] = range("disc_" + kv.first + "_Fz");
       l["range_My_Nm"] = range("disc_" + kv.first + "_My");
+      auto momentsJson = [](const SimTK::Vec4& v) {
+        Json o = Json::object();
+        o["gravity"] = v[0];
+        o["ivd"] = v[1];
+        o["lig"] = v[2];
+        o["mtc"] = v[3];
+        return o;
+      };
+      if (m_set.moments.count(kv.first)) l["flexion_moments_set_Nm"] = momentsJson(m_set.moments.at(kv.first));
+      if (m_last.moments.count(kv.first)) l["flexion_moments_end_Nm"] = momentsJson(m_last.moments.at(kv.first));
+      auto fit = m_ivfe.find(kv.first);
+      if (fit != m_ivfe.end() && std::isfinite(fit->second.slope())) l["ivfe_slope"] = fit->second.slope();
       levels[kv.first] = l;
     }
     j["levels"] = levels;

@@ -24,8 +24,9 @@ class KeyResults {
 
  private:
   struct Snapshot {
-    double t = 0, lordosis = 0, flexion = 0;
+    double t = 0, lordosis = 0, flexion = 0, s1t12 = 0;
     std::map<std::string, SimTK::Vec4> disc;   // level -> (r_z, φ_y, F_z, M_y)
+    std::map<std::string, SimTK::Vec4> moments;   // level -> flexion moment of gravity, disc, ligaments, muscles
     SimTK::Vec4 l4l5Load;                      // mtc, lig, ivd, total
     std::map<std::string, double> groupFnorm;
     double grf = 0;
@@ -39,6 +40,10 @@ class KeyResults {
   std::map<std::string, std::pair<double, double>> m_minMax;   // "disc_L4L5_rz" -> (min, max) after t_SET
   std::map<std::string, std::pair<double, double>> m_peaks;    // "grf", "acc_<body>" -> (peak, time)
   std::map<std::string, double> m_groupMax;
+  // Least-squares line of each level's φ_y change against the negative lordosis change after
+  // t_SET (the IVFE slope of App. 7): sums n, Σx, Σy, Σxx, Σxy with x = -ΔL, y = Δφ_y (rad).
+  struct LineFit { double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0; double slope() const; };
+  std::map<std::string, LineFit> m_ivfe;
   double m_grfPeak = 0, m_grfPeakT = 0;
 };
 

@@ -39,7 +39,34 @@ PostureMeasures calcPosture(const Model& model, const SimTK::State& s) {
   const Vec3 s1_G = model.body("pelvis").getBodyOriginLocation(s);
   const Vec3 d = m.c7_G - s1_G;
   m.flexion = std::atan2(d[0], d[2]);
+  // T12's centre is the upper body's frame origin (docs/model.md §Frames).
+  const Vec3 dT12 = ub.getBodyOriginLocation(s) - s1_G;
+  m.s1t12 = std::atan2(dT12[0], dT12[2]);
   (void)L5;
+  return m;
+}
+
+MomentSharing calcMomentSharing(const Model& model, const SimTK::State& s, const std::string& level) {
+  const SpinalJoint* joint = nullptr;
+  for (const SpinalJoint& j : model.spinal_joints)
+    if (j.level == level && !j.fused) joint = &j;
+  MomentSharing m;
+  if (!joint) return m;
+  const SimTK::MobilizedBody& mb = model.matter.getMobilizedBody(joint->cranial);
+  const int uFlexion = int(mb.getFirstUIndex(s)) + 1;   // Free mobilizer: u = (w_FM, v_FM) in F
+  auto flexionMoment = [&](const SimTK::Force& f) {
+    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.matter.getNumBodies(), SimTK::SpatialVec(Vec3(0), Vec3(0)));
+    SimTK::Vector_<Vec3> particleForces(0);
+    SimTK::Vector mobilityForces(s.getNU(), 0.0);
+    f.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+    SimTK::Vector g;
+    model.matter.multiplyBySystemJacobianTranspose(s, bodyForces, g);
+    return g[uFlexion] + mobilityForces[uFlexion];
+  };
+  m.gravity = flexionMoment(model.gravity);
+  if (model.disc_force.isValid()) m.ivd = flexionMoment(model.forces.getForce(model.disc_force));
+  if (model.ligament_force.isValid()) m.lig = flexionMoment(model.forces.getForce(model.ligament_force));
+  if (model.muscle_force.isValid()) m.mtc = flexionMoment(model.forces.getForce(model.muscle_force));
   return m;
 }
 

@@ -19,6 +19,10 @@ double bodyPitch(const Model& model, const SimTK::State& s, const std::string& b
 struct PostureMeasures {
   double lordosis = 0;   // rad
   double flexion = 0;    // rad, positive = trunk leaning forward
+  // Wilke et al. (1999)'s flexion angle between the sacrum and the thoracolumbar junction, read
+  // as the inclination of the line S1 centre -> T12 centre against the vertical (rad, positive =
+  // leaning forward; the paper's App. 7 quotes 3 deg upright and 33 deg at the end).
+  double s1t12 = 0;
   SimTK::Vec3 c7_G;      // C7 in G (m)
 };
 PostureMeasures calcPosture(const Model& model, const SimTK::State& s);   // Stage::Position
@@ -28,5 +32,15 @@ struct LoadSharing {
   double total() const { return mtc + lig + ivd; }
 };
 LoadSharing calcLoadSharing(const Model& model, const SimTK::State& s, const std::string& level);  // Stage::Velocity
+
+// Moment balance at a free spinal joint: the generalised force of each family on the rotation
+// about the disc frame's y axis (flexion positive, N m), i.e. the flexion moment about the joint
+// of everything that family applies to the bodies above it (J^T F of the family alone).
+// Sums to the inertial term: zero in static equilibrium.
+struct MomentSharing {
+  double gravity = 0, ivd = 0, lig = 0, mtc = 0;   // N m
+  double total() const { return gravity + ivd + lig + mtc; }
+};
+MomentSharing calcMomentSharing(const Model& model, const SimTK::State& s, const std::string& level);  // Stage::Velocity
 
 }  // namespace spine

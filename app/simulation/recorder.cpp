@@ -67,6 +67,7 @@ Recorder::Recorder(const Model& model) : m_model(model), m_accelerations(model.s
   c.push_back("com_z_m");
   c.push_back("lordosis_rad");
   c.push_back("flexion_rad");
+  c.push_back("s1t12_rad");
   if (model.ligaments) {
     for (int i = 0; i < model.ligaments->size(); ++i) {
       const LigamentElement& e = model.ligaments->element(i);
@@ -139,6 +140,7 @@ std::vector<double> Recorder::row(const SimTK::State& s) const {
   r.push_back(com[2]);
   r.push_back(pm.lordosis);
   r.push_back(pm.flexion);
+  r.push_back(pm.s1t12);
   if (M.ligaments) {
     std::vector<double> ant(m_ligLevels.size(), 0.0), post(m_ligLevels.size(), 0.0);
     for (int i = 0; i < M.ligaments->size(); ++i) {

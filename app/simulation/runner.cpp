@@ -11,6 +11,7 @@
 
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
+#include "app/simulation/equilibrium.h"
 #include "app/simulation/integrators.h"
 #include "app/simulation/key_results.h"
 #include "app/simulation/recorder.h"
@@ -104,6 +105,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity;
 
   SimTK::State s0 = M.makeInitialState();
+  const double initialResidual = spinalResidual(M, s0);   // N or N m: how static the start is
   std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(sc.integrator, M.system, sc.accuracy, sc.max_step);
   SimTK::TimeStepper ts(M.system, *integ);
   ts.initialize(s0);
@@ -156,6 +158,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
       j["t_set_s"] = res.t_set >= 0 ? Json(res.t_set) : Json();
       j["dof"] = M.matter.getNumMobilities();
       j["total_mass_kg"] = M.total_mass;
+      j["initial_spine_residual"] = initialResidual;
       j["results"] = res.results;
       std::ofstream(opt.out_dir + "/summary.json") << j.dump();
     }
@@ -205,7 +208,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
       tNextCheck += dtCheck;
       if (settling) {
         const double ratio = M.contacts ? M.contacts->totalVerticalForce(s) / M.weight() : 1.0;
-        if (std::abs(ratio - 1.0) <= sc.settle_tolerance) {
+        const double vzCom = M.matter.calcSystemMassCenterVelocityInGround(s)[2];
+        if (std::abs(ratio - 1.0) <= sc.settle_tolerance && std::abs(vzCom) <= sc.settle_max_com_speed) {
           if (holdStart < 0) holdStart = t;
         } else {
           holdStart = -1;

@@ -5,11 +5,13 @@
   disc variants (nonlinear, linear-GM, linear-H, linear-M) and writes the comparison report.
 
   Full model: nonlinear discs, ligaments, the 124 trunk fascicles and the 70 leg muscles.
-  1. Start: upright, the spine in static equilibrium under gravity and the foot contacts
-     compressed to carry the body weight (a quiet start; docs/model.md, "Initial state").
+  1. Start (§2.1, §2.4, §2.6, Table 6 note): the Table 1 posture, the feet just touching the
+     ground (lowest contact at z = 0, no preload), every trunk and leg MTC at l_CE = l_CE,opt with
+     its SEE at the slack length, so no muscle pulls at t = 0. The body drops onto its contacts.
   2. Settling (§2.6): until the six vertical contact forces sum to within 5 % of the body weight
-     for at least 1 ms. That instant is t_SET; the ligament rest lengths l0 = l_SET / (1 + ε)
-     are taken there.
+     for at least 1 ms and the body has come to rest (vertical speed of the whole-body COM below
+     0.01 m/s during that time: a bounce passes through the force band at its fastest point).
+     That instant is t_SET; the ligament rest lengths l0 = l_SET / (1 + ε) are taken there.
   3. Experiment: the paper's constant stimulation, STIM = 0.2 for the abdominal and 0.05 for the
      back muscles from t = 0 on, flexes the trunk; the leg muscles get their STIM from the λ stance
      controller. The run ends when a heel lifts off (heel force 0 N in the paper; 0.5 N here), at
@@ -21,6 +23,11 @@
     far above the paper's F_M/F_max < 37.4 %.
   - λ-control: length feedback on the MTC length (signal="mtc"), kp = 10 and kd = 0.5 s per
     l_CE,opt, a base STIM of 0.05 for every leg muscle (co-contraction), no delay.
+  - Foot: heel and the two metatarsal heads (layout="heel-two-balls", gait2392 positions). The
+    sagittal heel-ball-toe layout (Günther & Ruder 2003) moves the heel-off point of the centre of
+    pressure from 12.9 to 16.1 cm ahead of the ankle; while our trunk flexes only about half as far
+    as the paper's (docs/validation.md), the stiffest disc variant (linear-M) then never lifts its
+    heels. The sensitivity table in docs/validation.md shows what the layout does.
   - The stimulation is constant from t = 0, as the paper presets it. <stim phase="settle"> and
     phase="experiment" would hold the trunk with other values until t_SET (docs/scenarios.md).
 -->
@@ -39,10 +46,10 @@
     <stim target="legs" value="0.05"/>                       <!-- base of the λ-controller -->
     <lambda kp="10" kd="0.5" delay="0" offset="0" signal="mtc"/>
   </muscles>
-  <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01"/>          <!-- App. 8 -->
-  <initial drop_height_mm="0" vz="0" spine_equilibrium="gravity" contact_preload="true"/>
+  <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01" layout="heel-two-balls"/>   <!-- App. 8; foot: see below -->
+  <initial drop_height_mm="0" vz="0" spine_equilibrium="none" contact_preload="false" muscles="optimal"/>
   <integrator type="cpodes" accuracy="1e-4"/>
-  <settle enabled="true" tolerance="0.05" hold="0.001" max_time="2"/>
+  <settle enabled="true" tolerance="0.05" hold="0.001" max_time="2" max_com_speed="0.01"/>
   <stop event="heel_liftoff" threshold="0.5" after_settle="true"/>   <!-- t_sim,end -->
   <stop time="3"/>                                                   <!-- safety limit -->
   <output interval="1e-3" sto="true" accelerations="false" ligaments="true" muscles="true"/>

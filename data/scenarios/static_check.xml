@@ -23,7 +23,7 @@
   <!-- v = 0.003 m/s (k/v = 1.3e8 N s/m^2): with App. 8's v = 1 m/s the rigid body rocks on its
        contacts at ~2.3 Hz with a damping ratio of ~0.002 and is still swinging by 2 % after 4 s.
        The static forces do not depend on the damping. -->
-  <contact k="4e5" v="0.003" mu="0.8" v_slip="0.01"/>
+  <contact k="4e5" v="0.003" mu="0.8" v_slip="0.01" layout="heel-two-balls"/>   <!-- a tripod per foot -->
   <initial drop_height_mm="0" vz="0"/>
   <integrator type="cpodes" accuracy="1e-4"/>
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="0.5"/>

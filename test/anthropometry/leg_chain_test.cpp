@@ -76,7 +76,7 @@ TEST_CASE("the hip-knee-ankle-sole chain closes", "[anthropometry][legs]") {
 
 TEST_CASE("foot contact points", "[anthropometry][legs]") {
   const Anthropometry a = computeAnthropometry(anthro_test::referenceSubject(), anthro_test::dataDir());
-  REQUIRE(a.contacts.size() == 6);
+  REQUIRE(a.contacts.size() == 10);   // heel, two ball points, ball on the midline, toe; per foot
   const double halfWidth = 0.055 * kH / 2;
   for (const std::string side : {"_r", "_l"}) {
     INFO("side " << side);
@@ -95,6 +95,15 @@ TEST_CASE("foot contact points", "[anthropometry][legs]") {
     // Medial is nearer the midline.
     CHECK(std::abs(med.point_G[1]) == Approx(std::abs(ankle[1]) - halfWidth).margin(kTol));
     CHECK(std::abs(lat.point_G[1]) == Approx(std::abs(ankle[1]) + halfWidth).margin(kTol));
+    // Heel-ball-toe layout: ball on the midline at the metatarsal heads, toe tip one foot length
+    // (Winter 2009: 0.152 H) ahead of the heel.
+    const ContactPoint& ball = a.contact("ball" + side);
+    const ContactPoint& toe = a.contact("toe" + side);
+    CHECK(ball.point_G[0] == med.point_G[0]);
+    CHECK(ball.point_G[1] == ankle[1]);
+    CHECK(toe.point_G[0] - heel.point_G[0] == Approx(0.152 * kH).margin(kTol));
+    CHECK(toe.point_G[1] == ankle[1]);
+    CHECK(toe.point_G[2] == 0.0);
   }
   CHECK(a.contact("heel_r").point_G[1] < 0);  // right foot on -y (y points left)
 }

@@ -35,7 +35,7 @@ TEST_CASE("accessors throw std::out_of_range naming the missing item", "[anthrop
   CHECK_THROWS_WITH(a.vertebra("C3"), Contains("C3"));
   CHECK_THROWS_WITH(a.disc("L5L6"), Contains("L5L6"));
   CHECK_THROWS_WITH(a.hinge("elbow_r"), Contains("elbow_r"));
-  CHECK_THROWS_WITH(a.contact("toe_r"), Contains("toe_r"));
+  CHECK_THROWS_WITH(a.contact("hallux_r"), Contains("hallux_r"));
   CHECK_NOTHROW(a.segment("foot_l"));
   CHECK_NOTHROW(a.vertebra("C7"));
 }

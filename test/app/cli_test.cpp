@@ -173,7 +173,7 @@ TEST_CASE("cli: a diverging run exits with 1, names the time and the element, an
   // about h g t / 2 = 0.07 mm (h ~ 1 ms) at this loose accuracy: the first contact is at ~14.0 ms
   CHECK(tFail > 0.0135);
   CHECK(tFail < 0.016);
-  CHECK(std::regex_search(std::string(m[2]), std::regex("^contact (heel|ball_medial|ball_lateral)_[rl] ")));
+  CHECK(std::regex_search(std::string(m[2]), std::regex("^contact (heel|ball_medial|ball_lateral|ball|toe)_[rl] ")));
 
   // summary.json says so.
   const std::string summary = spine_test::readFile(out + "/summary.json");

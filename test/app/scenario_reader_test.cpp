@@ -566,8 +566,8 @@ TEST_CASE("error: out-of-range values", "[scenario][error]") {
   checkBodyError("<upper_body effective_mass_fraction=\"1.5\"/>", 2,
                  "upper_body@effective_mass_fraction", "a number in (0, 1]");
   const auto damping = errorOf(wrap("<discs damping=\"-1\"/>"));
-  checkMessage(damping, 2, "discs@damping", "a number >= 0 (s/m, s/rad)");
-  CHECK(contains(damping.what(), "-1 s/m, s/rad is negative"));
+  checkMessage(damping, 2, "discs@damping", "a number >= 0 (s/m)");
+  CHECK(contains(damping.what(), "-1 s/m is negative"));
   checkBodyError("<contact k=\"0\"/>", 2, "contact@k", "a number > 0 (N/m)");
   checkBodyError("<contact mu=\"-0.1\"/>", 2, "contact@mu", "a number in [0, 5]");
   checkBodyError("<contact v_slip=\"0\"/>", 2, "contact@v_slip", "a number > 0 (m/s)");

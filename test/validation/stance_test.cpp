@@ -1,7 +1,7 @@
 // Quiet stance (the legs-that-stand issue): the full model (discs, ligaments, 124 trunk and 70 leg
 // muscles under λ-control) settles and then stands for 5 s of simulated time
 // (data/scenarios/stance.xml; ~20 s of CPU). Checked from timeseries.csv after t_SET:
-// - the whole-body centre of mass stays over the support (between heel and ball contacts);
+// - the whole-body centre of mass stays over the support (between heel and toe contacts);
 // - both heels stay on the ground;
 // - no joint drifts away: hip, knee, ankle within their upright range, and no trend over the
 //   last seconds.
@@ -74,8 +74,10 @@ TEST_CASE("stance: the full model settles and stands for 5 s", "[validation][sta
   const size_t iHipR = t.col("q_hip_r_rad"), iKneeR = t.col("q_knee_r_rad"), iAnkR = t.col("q_ankle_r_rad");
   const size_t iFootX = t.col("pos_foot_r_x_m");   // the ankle centre
 
-  // Support: heel 0.085 m behind, balls 0.092 m in front of the ankle (docs/anthropometry.md);
-  // we require the COM at least 2 cm inside that base, i.e. 6.5 cm behind to 7 cm in front.
+  // Support (stance.xml: heel-ball-toe layout): heel 0.085 m behind the ankle centre
+  // (docs/anthropometry.md), the toe one foot length further, 0.152 H = 0.2706 m (Winter 2009), i.e.
+  // 0.186 m in front; we require the COM at least 2 cm inside that base: 6.5 cm behind to 16.5 cm
+  // in front.
   // Heels on the ground: each carries at least 3 % of the weight (20 N of 667 N).
   // Joints: within 10 deg of upright (the knee rests on its 5 deg hyperextension stop).
   const double deg = M_PI / 180;
@@ -92,7 +94,7 @@ TEST_CASE("stance: the full model settles and stands for 5 s", "[validation][sta
                                       << " N; largest hip/knee/ankle angle " << jointMax / deg << " deg");
   CHECK(jointMax < 10 * deg);
   CHECK(comMin > -0.065);
-  CHECK(comMax < 0.070);
+  CHECK(comMax < -0.085 + 0.152 * 1.78 - 0.02);
   CHECK(heelMin > 20);
 
   // No drift: the mean joint angles of the fourth and fifth second differ by less than 1 deg.

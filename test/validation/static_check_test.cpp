@@ -57,7 +57,7 @@ const char* kRigidStanding = R"(<?xml version="1.0" encoding="UTF-8"?>
     <lock joint="all" angle_deg="0"/>
   </locks>
   <ligaments enabled="false"/>
-  <contact k="4e5" v="0.003" mu="0.8" v_slip="0.01"/>
+  <contact k="4e5" v="0.003" mu="0.8" v_slip="0.01" layout="heel-two-balls"/>
   <initial drop_height_mm="0" vz="0"/>
   <integrator type="cpodes" accuracy="1e-4"/>
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="1"/>
