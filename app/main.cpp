@@ -2,11 +2,14 @@
 // main: parse the command line, dispatch, turn every error into one clear message and an exit code.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "app/cli/commands.h"
+#include "app/cli/study_command.h"
 
 int main(int argc, char** argv) {
   using namespace spine::cli;
+  if (argc >= 2 && std::string(argv[1]) == "study") return studyCommand(argc, argv);   // app/cli/study_command.cpp
   Options o;
   try {
     o = parseArguments(argc, argv);
