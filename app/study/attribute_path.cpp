@@ -30,6 +30,7 @@ class Parser {
       p.steps.push_back(step);
       if (peek() == '/') {
         ++m_i;
+        if (peek() == '@' || atEnd()) fail("a '/' is followed by an element name");
         continue;
       }
       if (peek() != '@') fail(atEnd() ? "the path ends without an @attribute" : "unexpected " + here());
