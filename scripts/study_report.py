@@ -1,0 +1,312 @@
+#!/usr/bin/env python3
+"""Report of a spinesim parameter study (docs/studies.md §The report).
+
+    python3 scripts/study_report.py STUDY_DIR [--out REPORT_DIR]
+
+STUDY_DIR is the folder `spinesim study run` wrote (study.json, results.csv, cases/). REPORT_DIR
+(default STUDY_DIR/report) gets index.html, the PNG figures and sensitivity.csv:
+  - every design: the cases (status, failures with their messages);
+  - oat: a tornado chart per output and the table of swings and elasticities;
+  - morris: the elementary-effects plot (mu* against sigma) per output and the table of mu, mu*, sigma;
+  - grid, lhs, monte-carlo: the scatter matrix (outputs against parameters), the table of
+    first-order sensitivities Var(E[y|x_i]) / Var(y), and the 5-95 % bands of every output;
+    lhs and monte-carlo also the 5-95 % band of the flexion and lordosis angle over time.
+Needs Debian's python3-matplotlib and python3-numpy.
+"""
+
+import argparse
+import csv
+import html
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import debian_python  # noqa: E402
+
+debian_python.require("numpy", "matplotlib")
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import study_analysis as sa  # noqa: E402
+
+CSS = """
+body { font-family: sans-serif; max-width: 1200px; margin: 1em auto; padding: 0 1em; color: #222; }
+table { border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.85em; }
+th, td { border: 1px solid #bbb; padding: 2px 6px; text-align: right; }
+th { background: #eee; } td:first-child, th:first-child { text-align: left; }
+figure { margin: 1.5em 0; border-top: 1px solid #ddd; padding-top: 0.5em; } figure img { max-width: 100%; }
+figcaption { font-size: 0.9em; } .failed { color: #a00; }
+"""
+
+# Time series drawn as bands for sampled designs: column, label, factor to the plotted unit.
+SERIES = [("flexion_rad", "flexion angle change (deg)", 180 / np.pi),
+          ("lordosis_rad", "lordosis angle change (deg)", 180 / np.pi)]
+
+
+def fmt(v, digits=4):
+    if v is None:
+        return ""
+    if isinstance(v, str):
+        return v
+    return f"{v:.{digits}g}"
+
+
+def table(header, rows):
+    out = ["<table><tr>" + "".join(f"<th>{html.escape(str(h))}</th>" for h in header) + "</tr>"]
+    for r in rows:
+        out.append("<tr>" + "".join(f"<td>{html.escape(fmt(c))}</td>" for c in r) + "</tr>")
+    return "\n".join(out) + "</table>"
+
+
+def grid_of(n):
+    cols = min(n, 3)
+    return (n + cols - 1) // cols, cols
+
+
+def tornado(study, rows, outputs, outdir):
+    nr, nc = grid_of(len(outputs))
+    fig, axes = plt.subplots(nr, nc, figsize=(5.2 * nc, 0.45 * len(study["parameters"]) * nr + 1.6 * nr), squeeze=False)
+    sens = []
+    for ax, out in zip(axes.flat, outputs):
+        oat = sa.one_at_a_time(study, rows, out)
+        y0 = oat["base"]
+        params = [p for p in oat["params"] if p["swing"] is not None]
+        params.sort(key=lambda p: p["swing"])
+        for j, p in enumerate(params):
+            for value, y in p["points"]:
+                lo, hi = sorted((y0 if y0 is not None else y, y))
+                ax.barh(j, hi - lo, left=lo, color="#4878a8" if y >= (y0 or 0) else "#c44e52", alpha=0.8, height=0.6)
+                ax.annotate(value, (y, j), fontsize=7, ha="left" if y >= (y0 or 0) else "right", va="center")
+        ax.set_yticks(range(len(params)))
+        ax.set_yticklabels([f"{p['name']} ({p['base_value']})" for p in params], fontsize=8)
+        if y0 is not None:
+            ax.axvline(y0, color="k", lw=0.8)
+        ax.set_title(out, fontsize=9)
+        for p in oat["params"]:
+            sp = next(q for q in study["parameters"] if q["name"] == p["name"])
+            sens.append([out, p["name"], p["base_value"], y0, p["swing"], sa.elasticity(sp, p["points"], y0)]
+                        + [f"{v}: {fmt(y)}" for v, y in p["points"]][:3])
+    for ax in list(axes.flat)[len(outputs):]:
+        ax.axis("off")
+    fig.suptitle(f"{study['name']}: one at a time around the base case (bars from the base output, value at the end)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "tornado.png"), dpi=110)
+    plt.close(fig)
+    header = ["output", "parameter", "base value", "base output", "swing (max - min)", "elasticity (dy/y)/(dx/x)", "cases", "", ""]
+    return ("tornado.png", "Tornado chart: each bar spans the output from the base case to the case with the "
+            "parameter at the value written at its end (low/high end of the range, or another discrete value), "
+            "all other parameters at base; longest swing on top."), header, sens
+
+
+def elementary_effects(study, rows, outputs, outdir):
+    nr, nc = grid_of(len(outputs))
+    fig, axes = plt.subplots(nr, nc, figsize=(4.6 * nc, 4 * nr), squeeze=False)
+    sens = []
+    for ax, out in zip(axes.flat, outputs):
+        m = sa.morris(study, rows, out)
+        for name, s in m.items():
+            if s["mu_star"] is None:
+                continue
+            sig = s["sigma"] or 0.0
+            ax.scatter(s["mu_star"], sig, color="#4878a8")
+            ax.annotate(name, (s["mu_star"], sig), fontsize=7, xytext=(3, 3), textcoords="offset points")
+            sens.append([out, name, len(s["ee"]), s["mu"], s["mu_star"], s["sigma"]])
+        lim = max([s["mu_star"] or 0 for s in m.values()] + [s["sigma"] or 0 for s in m.values()] + [1e-12])
+        ax.plot([0, lim], [0, lim], color="#999", lw=0.6, ls="--")
+        ax.set_xlim(left=0)
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("mu* (mean |EE|, per full range)", fontsize=8)
+        ax.set_ylabel("sigma of EE", fontsize=8)
+        ax.set_title(out, fontsize=9)
+    for ax in list(axes.flat)[len(outputs):]:
+        ax.axis("off")
+    fig.suptitle(f"{study['name']}: Morris elementary effects ({study['design']['trajectories']} trajectories)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "elementary_effects.png"), dpi=110)
+    plt.close(fig)
+    return ("elementary_effects.png", "Elementary effects: mu* (the mean absolute change of the output when the "
+            "parameter moves across its whole range) against sigma (their spread: interactions or nonlinearity); "
+            "points above the dashed line mu* = sigma depend strongly on the other parameters."), \
+        ["output", "parameter", "effects", "mu", "mu*", "sigma"], sens
+
+
+def scatter_matrix(study, rows, outputs, outdir):
+    params = study["parameters"]
+    ok = [r for r in rows if r["status"] == "ok"]
+    fig, axes = plt.subplots(len(outputs), len(params), figsize=(2.3 * len(params) + 0.6, 2.0 * len(outputs) + 0.6),
+                             squeeze=False)
+    for i, out in enumerate(outputs):
+        for j, p in enumerate(params):
+            ax = axes[i][j]
+            ys = [sa.number(r[out]) for r in ok]
+            if p["discrete"]:
+                xs = [p["values"].index(r[p["name"]]) if r[p["name"]] in p["values"] else -1 for r in ok]
+                ax.set_xticks(range(len(p["values"])))
+                ax.set_xticklabels(p["values"], fontsize=6) if i == len(outputs) - 1 else ax.set_xticklabels([])
+                ax.set_xlim(-0.5, len(p["values"]) - 0.5)
+            else:
+                xs = [sa.number(r[p["name"]]) for r in ok]
+                if i != len(outputs) - 1:
+                    ax.set_xticklabels([])
+            ax.scatter(xs, ys, s=9, color="#4878a8")
+            ax.tick_params(labelsize=6)
+            if i == len(outputs) - 1:
+                ax.set_xlabel(p["name"], fontsize=8)
+            if j == 0:
+                ax.set_ylabel(out, fontsize=7)
+            else:
+                ax.set_yticklabels([])
+    fig.suptitle(f"{study['name']}: outputs against parameters ({len(ok)} cases)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "scatter_matrix.png"), dpi=100)
+    plt.close(fig)
+    return ("scatter_matrix.png", "Scatter matrix: each output (rows) against each parameter (columns), one point per case.")
+
+
+def first_order_table(study, rows, outputs):
+    ok = [r for r in rows if r["status"] == "ok"]
+    out = []
+    for o in outputs:
+        ys = [sa.number(r[o]) for r in ok]
+        for p in study["parameters"]:
+            xs = [r[p["name"]] if p["discrete"] else sa.number(r[p["name"]]) for r in ok]
+            out.append([o, p["name"], sa.first_order(xs, ys, p["discrete"])])
+    return out
+
+
+def read_series(case_dir, columns):
+    """{column: array} and t_SET of one case, from timeseries.csv and summary.json (None if absent)."""
+    path = os.path.join(case_dir, "timeseries.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        idx = [header.index(c) for c in ["time_s"] + columns if c in header]
+        if len(idx) != len(columns) + 1:
+            return None
+        data = [[float(line.split(",")[i]) for i in idx] for line in f if line.strip()]
+    with open(os.path.join(case_dir, "summary.json")) as f:
+        t_set = json.load(f).get("t_set_s") or 0.0
+    arr = np.array(data)
+    return {"t": arr[:, 0] - t_set, **{c: arr[:, k + 1] - np.interp(t_set, arr[:, 0], arr[:, k + 1])
+                                        for k, c in enumerate(columns)}}
+
+
+def series_bands(study, rows, study_dir, outdir):
+    cols = [c for c, _, _ in SERIES]
+    runs = []
+    for r in rows:
+        if r["status"] == "ok":
+            s = read_series(os.path.join(study_dir, "cases", r["case"]), cols)
+            if s is not None:
+                runs.append(s)
+    if len(runs) < 3:
+        return None
+    t_end = min(s["t"][-1] for s in runs)
+    t = np.linspace(0, t_end, 200)
+    fig, axes = plt.subplots(1, len(SERIES), figsize=(5.2 * len(SERIES), 3.6), squeeze=False)
+    for ax, (c, label, k) in zip(axes[0], SERIES):
+        ys = np.array([np.interp(t, s["t"], s[c]) * k for s in runs])
+        p05, p50, p95 = np.percentile(ys, [5, 50, 95], axis=0)
+        ax.fill_between(t, p05, p95, color="#4878a8", alpha=0.3, label="5-95 %")
+        ax.plot(t, p50, color="#4878a8", label="median")
+        ax.set_xlabel("t - t_SET (s)", fontsize=8)
+        ax.set_ylabel(label, fontsize=8)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{study['name']}: {len(runs)} cases, up to the earliest end ({t_end:.3f} s after t_SET)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "bands_time.png"), dpi=110)
+    plt.close(fig)
+    return ("bands_time.png", "Uncertainty bands over time: median and 5-95 % of the change since t_SET over the cases, "
+            "up to the earliest end of a case.")
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([fmt(c, 8) for c in r])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("study_dir")
+    ap.add_argument("--out", help="report folder (default STUDY_DIR/report)")
+    a = ap.parse_args()
+    with open(os.path.join(a.study_dir, "study.json")) as f:
+        study = json.load(f)
+    results = os.path.join(a.study_dir, "results.csv")
+    if not os.path.exists(results):
+        sys.exit(f"study_report.py: no {results}; run `spinesim study gather` first")
+    with open(results, newline="") as f:
+        rows = list(csv.DictReader(f))
+    outdir = a.out or os.path.join(a.study_dir, "report")
+    os.makedirs(outdir, exist_ok=True)
+    design = study["design"]["type"]
+    outputs = sa.numeric_outputs(study, rows)
+    counts = {s: sum(1 for r in rows if r["status"] == s) for s in ("ok", "failed", "pending")}
+
+    parts = [f"<h1>Study {html.escape(study['name'])}</h1>",
+             f"<p>{html.escape(study.get('description', ''))}</p>",
+             f"<p>Base scenario <code>{html.escape(study['base'])}</code>; design <b>{design}</b>; "
+             f"{len(rows)} cases: {counts['ok']} ok, {counts['failed']} failed, {counts['pending']} pending.</p>",
+             "<h2>Parameters</h2>",
+             table(["name", "path", "range or values", "base"],
+                   [[p["name"], p["path"], " ".join(p["values"]) if p["discrete"] else
+                     f"[{fmt(p.get('min'))}, {fmt(p.get('max'))}] {p.get('distribution', '')}"
+                     + (f" mean {fmt(p.get('mean'))} sd {fmt(p.get('sd'))}" if p.get("distribution") == "normal" else ""),
+                     p["base"]] for p in study["parameters"]])]
+    failed = [r for r in rows if r["status"] == "failed"]
+    if failed:
+        parts.append("<h2 class='failed'>Failed cases</h2>")
+        parts.append(table(["case"] + [p["name"] for p in study["parameters"]] + ["message"],
+                           [[r["case"]] + [r[p["name"]] for p in study["parameters"]] + [r["message"]] for r in failed]))
+    figures = []
+    sens_header, sens_rows = None, []
+    if not outputs:
+        parts.append("<p class='failed'>No numeric output in any finished case.</p>")
+    elif design == "oat":
+        fig, sens_header, sens_rows = tornado(study, rows, outputs, outdir)
+        figures.append(fig)
+        parts.append("<h2>One-at-a-time sensitivities</h2>" + table(sens_header, sens_rows))
+    elif design == "morris":
+        fig, sens_header, sens_rows = elementary_effects(study, rows, outputs, outdir)
+        figures.append(fig)
+        parts.append("<h2>Elementary effects (Morris)</h2>" + table(sens_header, sens_rows))
+    else:
+        figures.append(scatter_matrix(study, rows, outputs, outdir))
+        sens_header = ["output", "parameter", "first-order index Var(E[y|x])/Var(y)"]
+        sens_rows = first_order_table(study, rows, outputs)
+        n_ok = counts["ok"]
+        parts.append("<h2>First-order sensitivities</h2><p>Estimated from the sample: continuous parameters in "
+                     f"{max(2, round(n_ok ** 0.5))} equal-count bins, discrete ones by value ({n_ok} cases; with "
+                     "few cases an output independent of x still scores about (bins - 1)/(cases - 1)).</p>"
+                     + table(sens_header, sens_rows))
+        band_rows = []
+        for o in outputs:
+            b = sa.bands([sa.number(r[o]) for r in rows if r["status"] == "ok" and sa.number(r[o]) is not None])
+            band_rows.append([o, b["n"], b["p05"], b["p50"], b["p95"]])
+        parts.append("<h2>Uncertainty bands</h2>" + table(["output", "cases", "5 %", "median", "95 %"], band_rows))
+        if design in ("lhs", "monte-carlo"):
+            bt = series_bands(study, rows, a.study_dir, outdir)
+            if bt:
+                figures.append(bt)
+    if sens_header:
+        write_csv(os.path.join(outdir, "sensitivity.csv"), sens_header, sens_rows)
+    for name, caption in figures:
+        parts.append(f"<figure><img src='{name}' alt='{name}'><figcaption>{html.escape(caption)}</figcaption></figure>")
+    parts.append("<h2>Cases</h2>" + table(list(rows[0].keys()) if rows else [], [list(r.values()) for r in rows]))
+    with open(os.path.join(outdir, "index.html"), "w") as f:
+        f.write(f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>study {html.escape(study['name'])}</title>"
+                f"<style>{CSS}</style></head><body>\n" + "\n".join(parts) + "\n</body></html>\n")
+    print(f"{outdir}/index.html: {len(figures)} figures, {len(rows)} cases")
+
+
+if __name__ == "__main__":
+    main()
