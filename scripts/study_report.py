@@ -86,6 +86,7 @@ def tornado(study, rows, outputs, outdir):
         ax.set_yticklabels([f"{p['name']} ({p['base_value']})" for p in params], fontsize=8)
         if y0 is not None:
             ax.axvline(y0, color="k", lw=0.8)
+        ax.margins(x=0.12)   # room for the value labels at the bar ends
         ax.set_title(out, fontsize=9)
         for p in oat["params"]:
             sp = next(q for q in study["parameters"] if q["name"] == p["name"])
