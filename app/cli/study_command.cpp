@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -90,6 +91,7 @@ int dispatch(const StudyOptions& o) {
   rs.out = out;
   rs.jobs = o.jobs;
   rs.spinesim = study::selfExecutable();
+  rs.run_self = true;
   rs.data_dir = o.data;
   rs.retry_failed = o.retry_failed;
 
@@ -104,6 +106,8 @@ int dispatch(const StudyOptions& o) {
     if (c.skipped) std::printf("case %s already finished\n", study::caseFolderName(o.index, n).c_str());
     return c.failed ? 1 : 0;
   }
+  std::optional<study::FolderLock> lock;
+  if (o.sub == "run") lock.emplace(out);
   study::prepareStudyFolder(s, x, out);
   std::printf("study %s: %s design, %d cases -> %s\n", s.name.c_str(), study::toString(s.design.type).c_str(), n, out.c_str());
   std::fflush(stdout);

@@ -72,7 +72,10 @@ pid_t spawnCase(const RunSettings& s, const std::string& dir, std::string& error
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, s.spinesim.c_str(), &actions, nullptr, argv.data(), environ);
+  // The running executable itself (also when build/spinesim was rebuilt meanwhile), so that every
+  // case of a study runs the same program; argv[0] is its path.
+  const std::string exe = s.run_self && ::access("/proc/self/exe", X_OK) == 0 ? "/proc/self/exe" : s.spinesim;
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     error = "cannot start " + s.spinesim + ": " + std::strerror(rc);

@@ -17,7 +17,8 @@ namespace spine::study {
 struct RunSettings {
   std::string out;             // the study folder
   int jobs = 2;                // processes at once
-  std::string spinesim;        // the executable to start
+  std::string spinesim;        // the executable to start (argv[0] of the runs)
+  bool run_self = false;       // start the running program itself (/proc/self/exe): one program for all cases
   std::string data_dir;        // --data for the runs ("" = their default)
   bool retry_failed = false;   // run failed cases again
   bool progress = true;        // one line per finished case on stdout

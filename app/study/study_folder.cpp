@@ -1,5 +1,12 @@
 #include "app/study/study_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -151,6 +158,23 @@ void writeCaseStatus(const std::string& caseDir, const CaseStatus& st) {
   j["exit_code"] = st.exit_code;
   j["wall_s"] = st.wall_s;
   writeFileAtomically(caseDir + "/status.json", j.dump());
+}
+
+FolderLock::FolderLock(const std::string& out) {
+  fs::create_directories(out);
+  const std::string file = out + "/run.lock";
+  m_fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (m_fd < 0) throw std::runtime_error("cannot open " + file + ": " + std::strerror(errno));
+  if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(m_fd);
+    m_fd = -1;
+    throw std::runtime_error("another `spinesim study run` is working on " + out + " (it holds " + file +
+                             "); wait for it or stop it first");
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (m_fd >= 0) ::close(m_fd);   // releases the lock
 }
 
 }  // namespace spine::study

@@ -40,4 +40,18 @@ void writeCaseStatus(const std::string& caseDir, const CaseStatus& st);   // ato
 void writeFileAtomically(const std::string& path, const std::string& text);
 std::string readWholeFile(const std::string& path);   // "" when missing
 
+// Holds OUT/run.lock (flock) while a `study run` works on the folder, so that a second `study run`
+// on the same folder stops with a message instead of running the same cases twice. The lock goes
+// with the process (also when it is killed).
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& out);   // throws std::runtime_error when another process holds it
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int m_fd = -1;
+};
+
 }  // namespace spine::study

@@ -211,3 +211,27 @@ TEST_CASE("study command: bad input exits with 2 and one message", "[study][run]
   const auto noIndex = runSpinesim("study case " + shellQuote(dir.file("bad.xml")), dir.path());
   CHECK(noIndex.exit_code == 2);
 }
+
+TEST_CASE("study run: a second run on the same folder while one works stops with a message", "[study][run]") {
+  TempDir dir("spinesim_study");
+  writeFile(dir.file("four.xml"), fourCaseStudy());
+  const std::string out = dir.file("out");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 1);
+    const std::string exe = spine_test::spinesimExe(), file = dir.file("four.xml");
+    ::execl(exe.c_str(), exe.c_str(), "study", "run", file.c_str(), "--out", out.c_str(), "--jobs", "1", (char*)nullptr);
+    std::_Exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out + "/cases/0000/log.txt") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto second = runSpinesim("study run " + shellQuote(dir.file("four.xml")) + " --out " + shellQuote(out), dir.path());
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(second.exit_code == 2);
+  CHECK(second.err.find("another `spinesim study run` is working on") != std::string::npos);
+}
