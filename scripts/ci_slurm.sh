@@ -12,7 +12,12 @@ root=$(pwd)
 scripts/install_deps.sh
 [ -x build/spinesim ] || scripts/build.sh
 work=$(mktemp -d /tmp/spinesim_ci_slurm.XXXXXX)
-cleanup() { scripts/slurm_localhost.sh stop "$work/slurm" || true; }
+# Stop the daemons; keep the folder (logs, case folders) only when something failed.
+cleanup() {
+  local rc=$?
+  scripts/slurm_localhost.sh stop "$work/slurm" || true
+  if [ "$rc" -eq 0 ]; then rm -rf "$work"; else echo "ci_slurm: logs and case folders kept in $work" >&2; fi
+}
 trap cleanup EXIT
 fail() { echo "ci_slurm: FAILED: $*" >&2; echo "ci_slurm: 0 passed, 1 failed"; exit 1; }
 
