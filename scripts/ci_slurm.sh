@@ -3,7 +3,8 @@
 # (scripts/slurm_localhost.sh, loopback only), runs the 4-case study test/app/study/four_cases.xml
 # once locally on 2 processes and once through sbatch (a job array and the dependent gather job),
 # and requires both results.csv to be identical but for the wall_s column (the only one that
-# depends on the machine's load), every case "ok" and weight_N = m * 9.80665 m/s^2.
+# depends on the machine's load), every case "ok" and weight_N = m * 9.80665 m/s^2; then resubmits
+# with one case's status removed and requires that only that case runs again.
 # Needs root (the Slurm daemons run as root here), as CI has. Run after scripts/test.sh (it uses
 # build/spinesim, and builds it if missing).
 set -euo pipefail
@@ -32,10 +33,13 @@ submitted=$(build/spinesim study slurm "$study" --out "$work/slurm_run" --submit
 echo "$submitted"
 gather_job=$(echo "$submitted" | sed -n 's/^submitted: case array and gather jobs \([0-9]*\) \([0-9]*\)$/\2/p')
 [ -n "$gather_job" ] || fail "no gather job id in: $submitted"
-for _ in $(seq 600); do
-  if [ -z "$(squeue -h -j "$gather_job" 2>/dev/null)" ] && [ -s "$work/slurm_run/results.csv" ]; then break; fi
-  sleep 0.5
-done
+wait_for_gather() {   # until the gather job has left the queue and results.csv is there (300 s at most)
+  for _ in $(seq 600); do
+    if [ -z "$(squeue -h -j "$1" 2>/dev/null)" ] && [ -s "$work/slurm_run/results.csv" ]; then return 0; fi
+    sleep 0.5
+  done
+}
+wait_for_gather "$gather_job"
 t2=$(date +%s)
 [ -s "$work/slurm_run/results.csv" ] || fail "no results.csv from the Slurm jobs after 300 s (see $work/slurm/slurmctld.log)"
 echo "local run $((t1 - t0)) s, Slurm run $((t2 - t1)) s"
@@ -53,5 +57,19 @@ for r in local:
     weight = float(r["mass"]) * 9.80665
     assert abs(float(r["weight_N"]) - weight) < 1e-6 * weight, (r["weight_N"], weight)
 print("results.csv: local and Slurm identical (but wall_s), 4 cases ok, weight_N = m g")
+PY
+# Resume on Slurm: with one case's status removed, a second submission runs that case only.
+before=$(stat -c %Y.%y "$work/slurm_run/cases/0000/summary.json")
+rm "$work/slurm_run/cases/0002/status.json" "$work/slurm_run/results.csv"
+submitted=$(build/spinesim study slurm "$study" --out "$work/slurm_run" --submit) || fail "the second submission failed"
+wait_for_gather "$(echo "$submitted" | sed -n 's/^submitted: case array and gather jobs \([0-9]*\) \([0-9]*\)$/\2/p')"
+grep -q "already finished" "$work/slurm_run/slurm/case-0.out" || fail "case 0 was not skipped on resubmission"
+grep -q "case 0002 ok" "$work/slurm_run/slurm/case-2.out" || fail "case 2 did not run again"
+[ "$(stat -c %Y.%y "$work/slurm_run/cases/0000/summary.json")" = "$before" ] || fail "case 0 was recomputed"
+python3 - "$work/local/results.csv" "$work/slurm_run/results.csv" <<'PY' || fail "results.csv differ after the resubmission"
+import csv, sys
+rows = [[{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(open(p, newline=""))] for p in sys.argv[1:]]
+assert rows[0] == rows[1], rows
+print("resubmitted: finished cases skipped, the removed one rerun, results.csv identical again")
 PY
 echo "ci_slurm: 1 passed, 0 failed"
