@@ -3,6 +3,7 @@
 set -euo pipefail
 # libopenblas0-serial: an optimised single-threaded BLAS/LAPACK for the CPodes Newton solves (the
 # reference BLAS made LU factorisation 30 % of the run time); it installs itself as the default.
+# slurmctld, slurmd, slurm-client, munge: the one-node Slurm of scripts/ci_slurm.sh (docs/studies.md).
 pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev catch2 libopenblas0-serial python3 python3-matplotlib python3-numpy slurmctld slurmd slurm-client munge)
 missing=()
 for p in "${pkgs[@]}"; do
