@@ -8,13 +8,15 @@
     the gains; a delay up to 40 ms, the order of a spinal stretch reflex loop;
   - the base STIM of the leg muscles (co-contraction, flexion.xml 0.05): 0.02 to 0.1;
   - the activation dynamics: Hatze's law or the paper's first-order Eq. (7);
-  - the disc damping d of F (1 + d v) (Eq. 6 applied to the disc, flexion.xml 1.0): 0.5 to 2.
-    The scenario has one d for the translations (s/m) and rotations (s/rad) together; a separate
-    rotational damping and the foot contact layout are not scenario values (yet), so they are
-    not varied here.
+  - the disc damping d of F (1 + d v) (Eq. 6 applied to the disc, flexion.xml 1.0): 0.5 to 2 s/m
+    for the translations, and the rotational damping d_rot (the paper gives none; data file
+    1.0 s/rad): 0.1 to 1 s/rad;
+  - the foot contact layout: heel and two metatarsal heads (gait2392) or heel, ball and toe
+    (Günther & Ruder 2003);
+  - the initial muscle state: l_CE = l_CE,opt (the paper's) or force equilibrium at the start.
 
-  12 cases (the base, low and high of each range, the other activation law). Run:
-      spinesim study run data/studies/sensitivity_flexion.xml --jobs 2
+  16 cases (the base, low and high of each range, the other discrete values). Run:
+      spinesim study run data/studies/sensitivity_flexion.xml   (option "jobs 2" for two processes, docs/studies.md)
       python3 scripts/study_report.py results/studies/sensitivity_flexion
 -->
 <study name="sensitivity_flexion" base="../scenarios/flexion.xml"
@@ -26,10 +28,15 @@
   <parameter name="leg_stim" path="muscles/stim[@target='legs']@value" min="0.02" max="0.1"/>
   <parameter name="activation" path="muscles@activation" values="first-order hatze"/>
   <parameter name="disc_damping" path="discs@damping" min="0.5" max="2"/>
+  <parameter name="disc_damping_rot" path="discs@damping_rot" min="0.1" max="1" base="1.0"/>
+  <parameter name="foot_layout" path="contact@layout" values="heel-two-balls heel-ball-toe"/>
+  <parameter name="muscle_init" path="initial@muscles" values="optimal equilibrium"/>
   <design type="oat"/>
+  <output name="t_set_s" key="results.t_set_s"/>
   <output name="delta_flexion_deg" key="results.delta_flexion_deg"/>
   <output name="delta_lordosis_deg" key="results.delta_lordosis_deg"/>
   <output name="duration_s" key="results.duration_s"/>
+  <output name="L4L5_Fz_upright_N" key="results.L4L5_Fz_upright_N"/>
   <output name="L4L5_Fz_end_N" key="results.L4L5_Fz_end_N"/>
   <output name="L4L5_ivd_end_N" key="results.L4L5_load_sharing.end_ivd_N"/>
   <output name="end_reason" key="end_reason"/>

@@ -14,7 +14,7 @@
     not varied here.
 
   Run:
-      spinesim study run data/studies/sensitivity_flexion_morris.xml --jobs 2
+      spinesim study run data/studies/sensitivity_flexion_morris.xml   (option "jobs 2" for two processes, docs/studies.md)
       python3 scripts/study_report.py results/studies/sensitivity_flexion_morris
 -->
 <study name="sensitivity_flexion_morris" base="../scenarios/flexion.xml"

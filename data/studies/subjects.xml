@@ -5,7 +5,7 @@
   paper §2.1, App. 1; docs/anthropometry.md). A Latin hypercube of 20 subjects, uniform in mass and
   height, each sex for half of them: the report's 5-95 % bands of the headline results and a
   scatter matrix. Run:
-      spinesim study run data/studies/subjects.xml --jobs 2
+      spinesim study run data/studies/subjects.xml   (option "jobs 2" for two processes, docs/studies.md)
       python3 scripts/study_report.py results/studies/subjects
 -->
 <study name="subjects" base="../scenarios/flexion.xml"
