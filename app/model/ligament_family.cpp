@@ -42,6 +42,11 @@ void addLigaments(Model& M, const std::string& dataDir) {
     if (t.hasColumn("table5_l0_m") && !(t.number(row, "table5_l0_m") > 0.0))
       t.fail(row, "table5_l0_m", "must be > 0 (m)");
     e.type_params = ty->second;
+    // The paper's rest length l0 (Table 5) is the length at t_SET over (1 + ε): the reference
+    // posture gets l0 (1 + ε) (both ends on one body: the length never changes, nothing to do).
+    if (M.scenario.ligament_lengths == "paper" && e.caudal.body != e.cranial.body)
+      setReferenceLength(M, e.caudal, e.cranial,
+                         scale * t.number(row, "table5_l0_m") * (1 + e.type_params.prestrain));
     lines.push_back(e);
   }
   auto* impl = new LigamentSet(M.matter, std::move(lines));

@@ -25,10 +25,6 @@ namespace {
 // least 5 % of the MTC length (docs/model.md, "Muscles").
 constexpr double kMaxMRatio = 0.95;
 
-SimTK::Vec3 groundPointInReference(const Model& M, const std::string& body, const SimTK::Vec3& station) {
-  const anthro::Segment& seg = M.anthropometry.segment(body);
-  return poseInGround(seg.origin_G, seg.pitch) * station;
-}
 
 ActivationModel activationModel(const Scenario& sc, const std::string& paramFile) {
   ActivationModel a;
@@ -59,12 +55,15 @@ void addTrunkMuscles(const Model& M, const std::string& dataDir, const law::Musc
     m.group = t.nonEmpty(row, "group");
     m.region = t.nonEmpty(row, "region");
     m.path = {readStation(M, t, row, "origin", scale), readStation(M, t, row, "insertion", scale)};
+    if (M.scenario.muscles.trunk_lengths == "paper")   // Table 6: l_MTC,upright = l_SEE,0 + l_CE,opt
+      setReferenceLength(M, m.path[0], m.path[1],
+                         scale * (t.number(row, "table6_lSEE0_m") + t.number(row, "table6_lCEopt_m")));
     const double Fmax = t.number(row, "Fmax_N");
     const double ratio = t.number(row, "m_ratio");
     if (!(Fmax > 0)) t.fail(row, "Fmax_N", "must be > 0");
     if (!(ratio > 0 && ratio <= 1)) t.fail(row, "m_ratio", "must be in (0, 1]");
-    const double l_mtc = (groundPointInReference(M, t.nonEmpty(row, "insertion_body"), m.path[1].station) -
-                          groundPointInReference(M, t.nonEmpty(row, "origin_body"), m.path[0].station)).norm();
+    const double l_mtc = (referencePose(M, m.path[1].body) * m.path[1].station -
+                          referencePose(M, m.path[0].body) * m.path[0].station).norm();
     if (!(l_mtc > 0)) t.fail(row, "name", "origin and insertion coincide");
     m.params = generic;
     m.params.F_max = Fmax;

@@ -52,6 +52,7 @@ struct MuscleSettings {
   bool legs = false;         // the 70 leg MTCs with lambda control
   std::string parameter_set = "A";     // generic Haeufle parameter set (data/model/muscle_parameters.csv)
   std::string activation = "hatze";    // "hatze" (nu from data) or "first-order"
+  std::string trunk_lengths = "geometry";   // "geometry" | "paper" (Table 6), see Scenario::ligament_lengths
   std::vector<Stimulation> stimulation;
   // lambda controller (legs)
   double lambda_kp = 0, lambda_kd = 0, lambda_delay = 0, lambda_offset = 0;
@@ -89,6 +90,11 @@ struct Scenario {
   std::vector<JointLock> locks;
   bool joint_limits = true;         // passive range-of-motion stops at the leg hinges (data/model/joint_limits.csv)
   bool ligaments = false;
+  // Line lengths in the upright reference posture: "geometry" = as the transplanted attachment
+  // points give them; "paper" = both ends slid along the line, symmetrically about its midpoint,
+  // until the length is the paper's (Table 5: l0 (1 + ε); Table 6: l_SEE,0 + l_CE,opt). The line
+  // of action, and so every moment arm, is unchanged upright (docs/model.md).
+  std::string ligament_lengths = "geometry";
   MuscleSettings muscles;
 
   double drop_height = 0;           // m, initial gap between the lowest contact point and the ground

@@ -608,9 +608,10 @@ void Reader::readLocks(const XMLElement* e, Scenario& s) {
 }
 
 void Reader::readLigaments(const XMLElement* e, Scenario& s) const {
-  checkAttributes(e, {"enabled"});
+  checkAttributes(e, {"enabled", "lengths"});
   children(e, {});
   s.ligaments = boolean(e, "enabled", true);
+  s.ligament_lengths = choice(e, "lengths", {"geometry", "paper"}, "ligament lengths", s.ligament_lengths);
 }
 
 void Reader::readJointLimits(const XMLElement* e, Scenario& s) const {
@@ -620,7 +621,7 @@ void Reader::readJointLimits(const XMLElement* e, Scenario& s) const {
 }
 
 void Reader::readMuscles(const XMLElement* e, Scenario& s) const {
-  checkAttributes(e, {"trunk", "legs", "parameter_set", "activation"});
+  checkAttributes(e, {"trunk", "legs", "parameter_set", "activation", "trunk_lengths"});
   require(e, "trunk", "true|false");
   require(e, "legs", "true|false");
   MuscleSettings& m = s.muscles;
@@ -629,6 +630,7 @@ void Reader::readMuscles(const XMLElement* e, Scenario& s) const {
   m.parameter_set = token(e, "parameter_set", true, m.parameter_set);
   m.activation =
       choice(e, "activation", {"hatze", "first-order"}, "activation dynamics", m.activation);
+  m.trunk_lengths = choice(e, "trunk_lengths", {"geometry", "paper"}, "trunk muscle lengths", m.trunk_lengths);
 
   const auto kids = children(e, {"stim", "lambda"});
   std::map<std::string, int> seen;  // "target/phase" -> line; phase "all" covers both phases

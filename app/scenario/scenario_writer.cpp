@@ -85,13 +85,16 @@ std::string formatScenario(const Scenario& s) {
   }
 
   setBool(add(doc, root, "joint_limits"), "enabled", s.joint_limits);
-  setBool(add(doc, root, "ligaments"), "enabled", s.ligaments);
+  XMLElement* ligaments = add(doc, root, "ligaments");
+  setBool(ligaments, "enabled", s.ligaments);
+  set(ligaments, "lengths", s.ligament_lengths);
 
   const MuscleSettings& m = s.muscles;
   XMLElement* muscles = add(doc, root, "muscles");
   setBool(muscles, "trunk", m.trunk);
   setBool(muscles, "legs", m.legs);
   set(muscles, "parameter_set", m.parameter_set);
+  set(muscles, "trunk_lengths", m.trunk_lengths);
   set(muscles, "activation", m.activation);
   for (const auto& st : m.stimulation) {
     XMLElement* e = add(doc, muscles, "stim");
