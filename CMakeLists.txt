@@ -38,7 +38,23 @@ add_library(spine_app STATIC ${APP_SOURCES})
 target_include_directories(spine_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spine_app PUBLIC
   SPINE_DATA_DIR="${SPINE_DATA_DIR}" SPINE_SCRIPTS_DIR="${SPINE_SCRIPTS_DIR}")
-target_link_libraries(spine_app PUBLIC spine_forces spine_anthropometry tinyxml2::tinyxml2 ${Simbody_LIBRARIES})
+
+# SUNDIALS' CVODE (Debian libsundials-dev) for the cvode integrator, linked statically with its
+# symbols kept out of the executables' dynamic symbol table: libSimTKmath exports its own, older
+# SUNDIALS vector functions under the same names (N_VClone, ...), and the dynamic linker would
+# otherwise let one copy serve both CVODE and Simbody's CPodes.
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h)
+find_library(SUNDIALS_CVODE_LIBRARY libsundials_cvode.a)
+find_library(SUNDIALS_NVECSERIAL_LIBRARY libsundials_nvecserial.a)
+if(NOT SUNDIALS_INCLUDE_DIR OR NOT SUNDIALS_CVODE_LIBRARY OR NOT SUNDIALS_NVECSERIAL_LIBRARY)
+  message(FATAL_ERROR "SUNDIALS CVODE not found: install libsundials-dev (scripts/install_deps.sh)")
+endif()
+target_include_directories(spine_app PUBLIC ${SUNDIALS_INCLUDE_DIR})
+# Order matters: the archives before Simbody's libraries, or the linker takes the SUNDIALS names
+# from libSimTKmath.
+target_link_libraries(spine_app PUBLIC ${SUNDIALS_NVECSERIAL_LIBRARY} ${SUNDIALS_CVODE_LIBRARY} m
+                      spine_forces spine_anthropometry tinyxml2::tinyxml2 ${Simbody_LIBRARIES})
+target_link_options(spine_app INTERFACE "LINKER:--exclude-libs,libsundials_cvode.a:libsundials_nvecserial.a")
 
 add_executable(spinesim app/main.cpp)
 target_link_libraries(spinesim PRIVATE spine_app)

@@ -1,5 +1,6 @@
 #include "forces/muscle_set.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -177,6 +178,18 @@ void MuscleSet::initializeStates(SimTK::State& s, const std::vector<double>& sti
     z[m_z0 + 2 * i] = gamma0;
     z[m_z0 + 2 * i + 1] = l_ce / m.params.l_CE_opt;
   }
+}
+
+void MuscleSet::appliedTensions(const SimTK::State& s, std::vector<double>& F) const {
+  const Evaluation& ev = evaluate(s);
+  F.resize(size_t(size()));
+  for (int i = 0; i < size(); ++i) F[size_t(i)] = std::max(ev.dyn[size_t(i)].F_MTC, 0.0);   // as calcForce
+}
+
+void MuscleSet::addUnitTensionForces(const SimTK::State& s, int i, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+  const Evaluation& ev = evaluate(s);
+  for (size_t k = m_unitStart[size_t(i)]; k < m_unitStart[size_t(i) + 1]; ++k)
+    bodyForces[ev.geometry->unitForces[k].first] += ev.geometry->unitForces[k].second;
 }
 
 MuscleSignalValues MuscleSet::signals(const SimTK::State& s) const {

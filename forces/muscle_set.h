@@ -88,6 +88,16 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
   MuscleReading read(const SimTK::State& s, int i) const;   // needs Stage::Velocity
   MuscleSignalValues signals(const SimTK::State& s) const;   // needs Stage::Velocity
   int firstZ() const { return int(m_z0); }                   // subsystem-local index of muscle 0's γ
+  int firstY(const SimTK::State& s) const {                  // index of muscle 0's γ in the state's Y
+    return int(s.getZStart()) + int(s.getZStart(m_forces.getMySubsystemIndex())) + int(m_z0);
+  }
+
+  // For an integrator's structured Jacobian (app/simulation/structured_jacobian.h): muscle i's
+  // states act on the bodies only through its tension, along fixed unit path forces.
+  // The tension each muscle applies (N, >= 0: an MTC does not push). Needs Stage::Velocity.
+  void appliedTensions(const SimTK::State& s, std::vector<double>& F) const;
+  // Adds the body forces of 1 N of tension in muscle i to `bodyForces`. Needs Stage::Velocity.
+  void addUnitTensionForces(const SimTK::State& s, int i, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;

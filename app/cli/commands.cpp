@@ -165,8 +165,8 @@ int benchCommand(const Options& o) {
     st.value = o.bench_time;
     sc.stops.push_back(st);
   }
-  std::printf("%-22s %10s %12s %10s %14s %14s %s\n", "integrator", "sim_s", "wall_s", "wall/sim", "steps",
-              "force_evals", "end");
+  std::printf("%-22s %8s %8s %9s %8s %11s %9s %9s %9s %s\n", "integrator", "sim_s", "wall_s", "wall/sim", "steps",
+              "force_evals", "jacobians", "factoriz", "us/eval", "end");
   int rc = 0;
   for (const std::string& n : names) {
     auto k = integratorFromString(n);
@@ -178,8 +178,10 @@ int benchCommand(const Options& o) {
     ro.write_files = false;
     ro.progress = false;
     const RunResult r = runScenario(*model, ro);
-    std::printf("%-22s %10.4f %12.3f %10.3f %14ld %14ld %s\n", n.c_str(), r.t_end, r.wall_s,
-                r.t_end > 0 ? r.wall_s / r.t_end : 0.0, r.steps, r.force_evaluations, r.end_reason.c_str());
+    // us/eval: the whole wall time per derivative evaluation (start-up included).
+    std::printf("%-22s %8.4f %8.3f %9.3f %8ld %11ld %9ld %9ld %9.1f %s\n", n.c_str(), r.t_end, r.wall_s,
+                r.t_end > 0 ? r.wall_s / r.t_end : 0.0, r.steps, r.force_evaluations, r.jacobians, r.factorizations,
+                r.force_evaluations > 0 ? 1e6 * r.wall_s / double(r.force_evaluations) : 0.0, r.end_reason.c_str());
     std::fflush(stdout);
     if (!r.ok) {
       std::fprintf(stderr, "  %s\n", r.message.c_str());

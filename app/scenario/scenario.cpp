@@ -16,8 +16,9 @@ constexpr std::array<std::pair<const char*, DiscVariant>, 4> kDiscVariantNames{{
     {"linear-M", DiscVariant::LinearM},
 }};
 
-constexpr std::array<std::pair<const char*, IntegratorKind>, 4> kIntegratorNames{{
+constexpr std::array<std::pair<const char*, IntegratorKind>, 5> kIntegratorNames{{
     {"cpodes", IntegratorKind::CPodes},
+    {"cvode", IntegratorKind::Cvode},
     {"rk-merson", IntegratorKind::RungeKuttaMerson},
     {"rk3", IntegratorKind::RungeKutta3},
     {"semi-explicit-euler2", IntegratorKind::SemiExplicitEuler2},

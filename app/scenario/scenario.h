@@ -17,8 +17,10 @@ enum class DiscVariant { Nonlinear, LinearGM, LinearH, LinearM };
 std::string toString(DiscVariant v);                   // "nonlinear", "linear-GM", ...
 std::optional<DiscVariant> discVariantFromString(const std::string& s);
 
-enum class IntegratorKind { CPodes, RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2 };
-std::string toString(IntegratorKind k);                // "cpodes", "rk-merson", "rk3", "semi-explicit-euler2"
+// CPodes: Simbody's BDF (the reference); Cvode: SUNDIALS' CVODE BDF with the model's structured
+// Jacobian (app/simulation/cvode_stepper.h); the others Simbody's explicit methods.
+enum class IntegratorKind { CPodes, Cvode, RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2 };
+std::string toString(IntegratorKind k);                // "cpodes", "cvode", "rk-merson", "rk3", "semi-explicit-euler2"
 std::optional<IntegratorKind> integratorFromString(const std::string& s);
 
 struct DiscSettings {

@@ -742,7 +742,7 @@ void Reader::readIntegrator(const XMLElement* e, Scenario& s) const {
   checkAttributes(e, {"type", "accuracy", "max_step"});
   children(e, {});
   Names kinds;
-  for (IntegratorKind k : {IntegratorKind::CPodes, IntegratorKind::RungeKuttaMerson,
+  for (IntegratorKind k : {IntegratorKind::CPodes, IntegratorKind::Cvode, IntegratorKind::RungeKuttaMerson,
                            IntegratorKind::RungeKutta3, IntegratorKind::SemiExplicitEuler2})
     kinds.push_back(toString(k));
   s.integrator = *integratorFromString(choice(e, "type", kinds, "integrator", toString(s.integrator)));

@@ -1,5 +1,7 @@
 #include "app/simulation/integrators.h"
 
+#include <stdexcept>
+
 namespace spine {
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(IntegratorKind kind, const SimTK::System& system,
@@ -18,6 +20,8 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(IntegratorKind kind, const Sim
     case IntegratorKind::SemiExplicitEuler2:
       integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
       break;
+    case IntegratorKind::Cvode:   // not a Simbody integrator: app/simulation/cvode_stepper.h
+      throw std::invalid_argument("makeIntegrator: cvode is not a Simbody integrator");
   }
   integ->setAccuracy(accuracy);
   if (maxStep > 0) integ->setMaximumStepSize(maxStep);

@@ -11,7 +11,7 @@
 
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
-#include "app/simulation/integrators.h"
+#include "app/simulation/stepper.h"
 #include "app/simulation/key_results.h"
 #include "app/simulation/recorder.h"
 #include "forces/contact_set.h"
@@ -104,9 +104,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity;
 
   SimTK::State s0 = M.makeInitialState();
-  std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(sc.integrator, M.system, sc.accuracy, sc.max_step);
-  SimTK::TimeStepper ts(M.system, *integ);
-  ts.initialize(s0);
+  std::unique_ptr<Stepper> integ = makeStepper(M);   // app/simulation/stepper.h
+  integ->initialize(s0);
 
   const double tEnd = timeLimit(sc);
   const StopCondition* heel = heelStop(sc);
@@ -130,14 +129,16 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     keys.sample(s);
   };
 
-  long stepsBefore = 0, evalsBefore = 0;   // statistics of integrators replaced at t_SET
   auto finish = [&](bool ok, const std::string& reason, const std::string& msg) {
     res.ok = ok;
     res.end_reason = reason;
     res.message = msg;
     res.t_end = integ->getTime();
-    res.steps = stepsBefore + integ->getNumStepsTaken();
-    res.force_evaluations = evalsBefore + integ->getNumRealizations();
+    const StepperStatistics st = integ->statistics();
+    res.steps = st.steps;
+    res.force_evaluations = st.evaluations;
+    res.jacobians = st.jacobians;
+    res.factorizations = st.factorizations;
     res.wall_s = secondsSince(wall0);
     res.results = keys.summary(res.t_set);
     progress.done();
@@ -182,7 +183,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   while (true) {
     const double tTarget = std::min({tNextOut, tNextCheck, tEnd});
     try {
-      ts.stepTo(tTarget);
+      integ->stepTo(tTarget);
     } catch (const std::exception& e) {
       const SimTK::State& s = integ->getState();
       return finish(false, "error", "integrator failed at t = " + std::to_string(s.getTime()) + " s: " + cause(s) +
@@ -192,14 +193,14 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     const double t = s.getTime();
     if (integ->isSimulationOver() && t < tTarget - 1e-12)
       return finish(false, "error", "integrator stopped at t = " + std::to_string(t) + " s: " +
-                                        integ->getTerminationReasonString(integ->getTerminationReason()) + "; " +
+                                        integ->terminationReason() + "; " +
                                         cause(s));
     if (!stateIsFinite(s))
       return finish(false, "error", "non-finite state at t = " + std::to_string(t) + " s: " + cause(s));
     lastGood = s;
     M.system.realize(s, SimTK::Stage::Velocity);
     recordFeedback(s);
-    progress.update(t, stepsBefore + integ->getNumStepsTaken(), settling ? "settling" : "running ");
+    progress.update(t, integ->statistics().steps, settling ? "settling" : "running ");
 
     if (t >= tNextCheck - 1e-12) {
       tNextCheck += dtCheck;
@@ -221,10 +222,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
           if (M.stimulation) M.stimulation->setExperimentPhase(true);   // <stim phase="experiment">
           sSet.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);      // forces changed: recompute them
           M.system.realize(sSet, SimTK::Stage::Velocity);
-          stepsBefore += integ->getNumStepsTaken();
-          evalsBefore += integ->getNumRealizations();
           keys.markSettled(sSet);
-          ts.initialize(sSet);
+          integ->initialize(sSet);
           // A row at t_SET itself: the paper's "relative to t_SET" values start there.
           record(integ->getState());
           if (t >= tNextOut - 1e-12) tNextOut += dtOut;   // t_SET fell on the output grid

@@ -27,6 +27,8 @@ struct RunResult {
   double t_set = -1;            // < 0: no settling phase (or it did not finish)
   long steps = 0;
   long force_evaluations = 0;   // integrator realizations
+  long jacobians = 0;           // Jacobian evaluations (0: the integrator does not say)
+  long factorizations = 0;      // iteration-matrix factorizations (0: the integrator does not say)
   double wall_s = 0;
   Json results = Json::object();   // scenario-specific key results (summary.json "results")
 };

@@ -84,10 +84,11 @@ TEST_CASE("disc variant and integrator names convert both ways", "[scenario]") {
   CHECK_FALSE(spine::discVariantFromString("linear-h"));
   CHECK_FALSE(spine::discVariantFromString(""));
 
-  for (IntegratorKind k : {IntegratorKind::CPodes, IntegratorKind::RungeKuttaMerson,
+  for (IntegratorKind k : {IntegratorKind::CPodes, IntegratorKind::Cvode, IntegratorKind::RungeKuttaMerson,
                            IntegratorKind::RungeKutta3, IntegratorKind::SemiExplicitEuler2})
     CHECK(spine::integratorFromString(spine::toString(k)) == k);
   CHECK(spine::toString(IntegratorKind::CPodes) == "cpodes");
+  CHECK(spine::toString(IntegratorKind::Cvode) == "cvode");
   CHECK(spine::toString(IntegratorKind::RungeKuttaMerson) == "rk-merson");
   CHECK(spine::toString(IntegratorKind::RungeKutta3) == "rk3");
   CHECK(spine::toString(IntegratorKind::SemiExplicitEuler2) == "semi-explicit-euler2");

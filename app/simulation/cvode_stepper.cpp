@@ -1,0 +1,198 @@
+#include "app/simulation/cvode_stepper.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "app/model/model.h"
+#include "app/model/stimulation.h"
+#include "app/simulation/structured_jacobian.h"
+#include "forces/muscle_set.h"
+
+namespace spine {
+
+struct CvodeStepper::Impl {
+  Impl(Model& M, double accuracy, double maxStep)
+      : system(M.system), muscles(M.muscles), matter(M.matter), accuracy(accuracy), maxStep(maxStep) {
+    // With delayed feedback the stimulation reads the signals the runner records at its check
+    // times; a step must not reach further ahead than the delay.
+    if (M.stimulation && M.stimulation->delay() > 0)
+      this->maxStep = this->maxStep > 0 ? std::min(this->maxStep, M.stimulation->delay() / 4) : M.stimulation->delay() / 4;
+  }
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (y) N_VDestroy(y);
+    if (ls) SUNLinSolFreeEmpty(ls);
+    if (A) SUNMatFreeEmpty(A);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+
+  const SimTK::MultibodySystem& system;
+  const MuscleSet* muscles;
+  const SimTK::SimbodyMatterSubsystem& matter;
+  double accuracy, maxStep;
+
+  SimTK::State work;   // where the derivative is evaluated
+  SimTK::State out;    // the state reported at the last stepTo() time
+  std::unique_ptr<StructuredJacobian> jac;
+  bool jacobianValid = false;
+
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix A = nullptr;          // an empty shell: the matrix lives in `jac`
+  SUNLinearSolver ls = nullptr;
+  std::string lastError;          // of the last failed evaluation or CVODE message
+
+  long evaluations = 0, jacobians = 0, factorizations = 0;
+  long stepsBefore = 0;           // CVodeReInit resets CVODE's own counts
+
+  bool derivative(double t, const double* yv, double* ydot) {
+    ++evaluations;
+    work.setTime(t);
+    SimTK::Vector& Y = work.updY();
+    const int n = Y.size();
+    for (int i = 0; i < n; ++i) Y[i] = yv[i];
+    try {
+      system.realize(work, SimTK::Stage::Acceleration);
+    } catch (const std::exception& e) {
+      lastError = e.what();
+      return false;
+    }
+    const SimTK::Vector& Yd = work.getYDot();
+    for (int i = 0; i < n; ++i) {
+      ydot[i] = Yd[i];
+      if (!std::isfinite(ydot[i])) {
+        lastError = "non-finite derivative of state " + std::to_string(i) + " at t = " + std::to_string(t) + " s";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void* self) {
+    // > 0: recoverable, CVODE retries with a smaller step.
+    return static_cast<Impl*>(self)->derivative(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot)) ? 0 : 1;
+  }
+
+  // CVODE's linear-system callback: a fresh Jacobian when CVODE says the old one is stale (jok
+  // false), then the Schur-complement factorization of I - γJ.
+  static int linsys(sunrealtype t, N_Vector yv, N_Vector, SUNMatrix, sunbooleantype jok, sunbooleantype* jcur,
+                    sunrealtype gamma, void* self, N_Vector, N_Vector, N_Vector) {
+    Impl& im = *static_cast<Impl*>(self);
+    *jcur = SUNFALSE;
+    if (!jok || !im.jacobianValid) {
+      const auto f = [&im](double tt, const double* yy, double* yd) { return im.derivative(tt, yy, yd); };
+      im.jacobianValid = im.jac->compute(t, N_VGetArrayPointer(yv), im.work, f);
+      if (!im.jacobianValid) return 1;
+      ++im.jacobians;
+      *jcur = SUNTRUE;
+    }
+    im.jac->factor(gamma);
+    ++im.factorizations;
+    return 0;
+  }
+
+  static SUNLinearSolver_Type lsType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+  static int lsNoop(SUNLinearSolver) { return 0; }
+  static int lsSetup(SUNLinearSolver, SUNMatrix) { return 0; }   // factored in linsys
+  static int lsSolve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    Impl& im = *static_cast<Impl*>(s->content);
+    N_VScale(1.0, b, x);
+    im.jac->solve(N_VGetArrayPointer(x));
+    return 0;
+  }
+  static SUNMatrix_ID matId(SUNMatrix) { return SUNMATRIX_CUSTOM; }
+
+  static void onError(int, const char* module, const char* function, char* msg, void* self) {
+    static_cast<Impl*>(self)->lastError = std::string(module) + " " + function + ": " + msg;
+  }
+
+  void check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string("CVODE ") + what + " failed: " + CVodeGetReturnFlagName(flag));
+  }
+
+  void create(const SimTK::State& s) {
+    const int n = s.getNY();
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
+    y = N_VNew_Serial(n, ctx);
+    for (int i = 0; i < n; ++i) NV_Ith_S(y, i) = s.getY()[i];
+    mem = CVodeCreate(CV_BDF, ctx);
+    if (!mem) throw std::runtime_error("CVodeCreate failed");
+    check(CVodeInit(mem, rhs, s.getTime(), y), "CVodeInit");
+    check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+    check(CVodeSetErrHandlerFn(mem, onError, this), "CVodeSetErrHandlerFn");
+    check(CVodeSStolerances(mem, accuracy, accuracy), "CVodeSStolerances");
+    check(CVodeSetMaxNumSteps(mem, 100000000), "CVodeSetMaxNumSteps");
+    if (maxStep > 0) check(CVodeSetMaxStep(mem, maxStep), "CVodeSetMaxStep");
+
+    A = SUNMatNewEmpty(ctx);
+    A->ops->getid = matId;
+    ls = SUNLinSolNewEmpty(ctx);
+    ls->content = this;
+    ls->ops->gettype = lsType;
+    ls->ops->initialize = lsNoop;
+    ls->ops->setup = lsSetup;
+    ls->ops->solve = lsSolve;
+    check(CVodeSetLinearSolver(mem, ls, A), "CVodeSetLinearSolver");
+    check(CVodeSetLinSysFn(mem, linsys), "CVodeSetLinSysFn");
+    jac = std::make_unique<StructuredJacobian>(matter, muscles, s);
+  }
+};
+
+CvodeStepper::CvodeStepper(Model& M, double accuracy, double maxStep)
+    : m(std::make_unique<Impl>(M, accuracy, maxStep)) {}
+
+CvodeStepper::~CvodeStepper() = default;
+
+void CvodeStepper::initialize(const SimTK::State& s) {
+  m->work = s;
+  m->out = s;
+  m->jacobianValid = false;
+  if (!m->mem) {
+    m->create(s);
+    return;
+  }
+  long nst = 0;
+  CVodeGetNumSteps(m->mem, &nst);
+  m->stepsBefore += nst;
+  const int n = s.getNY();
+  for (int i = 0; i < n; ++i) NV_Ith_S(m->y, i) = s.getY()[i];
+  m->check(CVodeReInit(m->mem, s.getTime(), m->y), "CVodeReInit");
+}
+
+void CvodeStepper::stepTo(double t) {
+  if (t <= m->out.getTime()) return;
+  sunrealtype tret = 0;
+  const int flag = CVode(m->mem, t, m->y, &tret, CV_NORMAL);
+  if (flag < 0) {
+    sunrealtype tcur = m->out.getTime();
+    CVodeGetCurrentTime(m->mem, &tcur);
+    throw std::runtime_error(std::string("CVODE ") + CVodeGetReturnFlagName(flag) + " at t = " + std::to_string(tcur) +
+                             " s" + (m->lastError.empty() ? "" : ": " + m->lastError));
+  }
+  m->out.setTime(tret);
+  SimTK::Vector& Y = m->out.updY();
+  for (int i = 0; i < Y.size(); ++i) Y[i] = NV_Ith_S(m->y, i);
+}
+
+const SimTK::State& CvodeStepper::getState() const { return m->out; }
+
+StepperStatistics CvodeStepper::statistics() const {
+  StepperStatistics st;
+  long nst = 0;
+  if (m->mem) CVodeGetNumSteps(m->mem, &nst);
+  st.steps = m->stepsBefore + nst;
+  st.evaluations = m->evaluations;
+  st.jacobians = m->jacobians;
+  st.factorizations = m->factorizations;
+  return st;
+}
+
+}  // namespace spine

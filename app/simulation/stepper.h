@@ -1,0 +1,43 @@
+// What the runner needs of a time integrator: start from a state, advance to a time, report the
+// state there and what it cost. Two implementations: Simbody's own integrators behind a
+// TimeStepper (app/simulation/simbody_stepper.h; CPodes is the reference) and our CVODE driver
+// with a Jacobian that knows the model's structure (app/simulation/cvode_stepper.h).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "Simbody.h"
+
+namespace spine {
+
+struct Model;
+
+struct StepperStatistics {
+  long steps = 0;            // integration steps taken
+  long evaluations = 0;      // evaluations of the state derivative (realizations to Acceleration)
+  long jacobians = 0;        // Jacobian evaluations (0 where the integrator does not say)
+  long factorizations = 0;   // iteration-matrix factorizations (0 where the integrator does not say)
+};
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // (Re)starts from `s` (a realized state of the model's system); the multistep history is void.
+  virtual void initialize(const SimTK::State& s) = 0;
+  // Advances to time t; the state is then at t (interpolated where the integrator stepped past
+  // it). Throws std::exception on a failed step.
+  virtual void stepTo(double t) = 0;
+  virtual const SimTK::State& getState() const = 0;
+  double getTime() const { return getState().getTime(); }
+  // True if the integrator ended the run by itself; the reason in words.
+  virtual bool isSimulationOver() const = 0;
+  virtual std::string terminationReason() const = 0;
+  // Totals since construction, over all initialize() calls.
+  virtual StepperStatistics statistics() const = 0;
+};
+
+// The integrator the scenario chose (model.scenario: integrator, accuracy, max_step).
+std::unique_ptr<Stepper> makeStepper(Model& model);
+
+}  // namespace spine

@@ -1,0 +1,67 @@
+// The Newton iteration matrix I - γJ of the model's ODE y' = f(t, y), built and solved with the
+// structure of the model instead of as a dense 472 x 472 matrix.
+//
+// y = [a | z_m]: z_m are the muscles' states (two per muscle, contiguous), a is everything else
+// (q, u and any other z). A muscle's states couple only to a and to themselves, and they act on the
+// bodies only through the muscle's tension F_i along its unit path forces, so
+//   ∂ż_m/∂z_m  is block-diagonal (2 x 2 per muscle): two derivative evaluations that perturb all
+//              muscles at once give all blocks;
+//   ∂u̇/∂z_i    = M⁻¹ G_iᵀ ∂F_i/∂z_i, G_iᵀ the generalized force of 1 N of tension in muscle i,
+//              ∂F_i/∂z_i from the same two evaluations;  ∂q̇/∂z_m = 0;
+//   ∂f/∂a      by finite differences, one derivative evaluation per column (84 in the full model).
+// The linear solve eliminates the block-diagonal muscle part (Schur complement), so only an
+// na x na matrix is LU-factored (84 x 84 instead of 472 x 472).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "Simbody.h"
+
+namespace spine {
+
+class MuscleSet;
+
+class StructuredJacobian {
+ public:
+  // Evaluates ydot = f(t, y) in `work` (time and Y overwritten, left realized to Acceleration);
+  // false if the evaluation failed (the Jacobian is then not usable).
+  using Derivative = std::function<bool(double t, const double* y, double* ydot)>;
+
+  // Layout from a state of the system; `muscles` may be null (then every state is in a).
+  StructuredJacobian(const SimTK::SimbodyMatterSubsystem& matter, const MuscleSet* muscles, const SimTK::State& s);
+
+  // J at (t, y). `work` is the state `f` evaluates in. Returns false if an evaluation failed.
+  bool compute(double t, const double* y, SimTK::State& work, const Derivative& f);
+  // LU of the Schur complement of I - γJ (after compute()).
+  void factor(double gamma);
+  // x := (I - γJ)⁻¹ x, with the γ of the last factor().
+  void solve(double* x) const;
+
+  int size() const { return m_n; }
+  int denseColumns() const { return m_na; }   // a columns: one evaluation each
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& m_matter;
+  const MuscleSet* m_muscles;
+  int m_n = 0, m_nq = 0, m_nu = 0, m_na = 0, m_nm = 0;
+  int m_z0 = 0;                    // Y index of muscle 0's first state
+  std::vector<int> m_a;            // Y indices of the a states, in order (q, u first)
+
+  Eigen::MatrixXd m_Ja;            // n x na: ∂f/∂a, rows in Y order
+  std::vector<Eigen::Matrix2d> m_Jzz;   // per muscle: ∂ż_i/∂z_i
+  std::vector<Eigen::RowVector2d> m_Fz; // per muscle: ∂F_i/∂z_i
+  Eigen::MatrixXd m_MinvG;         // nu x nm: M⁻¹ G_iᵀ per muscle
+
+  double m_gamma = 0;
+  std::vector<Eigen::Matrix2d> m_Dinv;  // (I - γ ∂ż_i/∂z_i)⁻¹
+  Eigen::MatrixXd m_W;             // 2nm x na: D⁻¹ ∂ż_m/∂a
+  Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
+
+  // work vectors
+  std::vector<double> m_f0, m_fp, m_yp, m_F0, m_Fp;
+};
+
+}  // namespace spine
