@@ -9,6 +9,9 @@
 // is identical to recomputing; it is a cache of a pure function, not state.
 #pragma once
 
+#include <cstring>
+#include <vector>
+
 #include "Simbody.h"
 
 namespace spine {
@@ -23,22 +26,32 @@ class KinematicsMemo {
   }
   void store(const SimTK::State& s) {
     m_t = s.getTime();
-    m_q = s.getQ();
-    m_u = s.getU();
+    copy(s.getQ(), m_q);
+    copy(s.getU(), m_u);
     m_valid = true;
   }
   void invalidate() { m_valid = false; }
 
  private:
-  static bool equal(const SimTK::Vector& a, const SimTK::Vector& b) {
-    if (a.size() != b.size()) return false;
+  // Element access of a SimTK::Vector is an out-of-line call; the state's q and u are contiguous.
+  static bool equal(const SimTK::Vector& a, const std::vector<double>& b) {
+    if (size_t(a.size()) != b.size()) return false;
+    if (a.hasContiguousData()) return std::memcmp(a.getContiguousScalarData(), b.data(), b.size() * sizeof(double)) == 0;
     for (int i = 0; i < a.size(); ++i)
-      if (a[i] != b[i]) return false;
+      if (a[i] != b[size_t(i)]) return false;
     return true;
+  }
+  static void copy(const SimTK::Vector& a, std::vector<double>& b) {
+    b.resize(size_t(a.size()));
+    if (a.hasContiguousData()) {
+      std::memcpy(b.data(), a.getContiguousScalarData(), b.size() * sizeof(double));
+    } else {
+      for (int i = 0; i < a.size(); ++i) b[size_t(i)] = a[i];
+    }
   }
   bool m_valid = false;
   double m_t = 0;
-  SimTK::Vector m_q, m_u;
+  std::vector<double> m_q, m_u;
 };
 
 }  // namespace spine

@@ -91,7 +91,15 @@ const MuscleSet::Evaluation& MuscleSet::evaluate(const SimTK::State& s) const {
   ev.v_mtc.resize(n);
   ev.stim.assign(n, 0.0);
   ev.dyn.resize(n);
-  const SimTK::Vector& z = m_forces.getZ(s);
+  const SimTK::Vector& zv = m_forces.getZ(s);
+  // Element access of a SimTK::Vector is an out-of-line call: read the contiguous data.
+  std::vector<double> zCopy;
+  const double* z = zv.hasContiguousData() ? zv.getContiguousScalarData() : nullptr;
+  if (!z) {
+    zCopy.resize(size_t(zv.size()));
+    for (int k = 0; k < zv.size(); ++k) zCopy[size_t(k)] = zv[k];
+    z = zCopy.data();
+  }
   for (int i = 0; i < n; ++i) {
     const MuscleElement& m = m_muscles[i];
     ev.gamma[i] = z[m_z0 + 2 * i];

@@ -17,6 +17,24 @@
 
 namespace spine {
 
+namespace {
+// Element access of a SimTK::Vector is an out-of-line call; a state's Y is contiguous.
+void copyVector(const double* from, SimTK::Vector& to) {
+  if (to.hasContiguousData()) {
+    std::copy(from, from + to.size(), to.updContiguousScalarData());
+  } else {
+    for (int i = 0; i < to.size(); ++i) to[i] = from[i];
+  }
+}
+void copyVector(const SimTK::Vector& from, double* to) {
+  if (from.hasContiguousData()) {
+    std::copy(from.getContiguousScalarData(), from.getContiguousScalarData() + from.size(), to);
+  } else {
+    for (int i = 0; i < from.size(); ++i) to[i] = from[i];
+  }
+}
+}  // namespace
+
 struct CvodeStepper::Impl {
   Impl(Model& M, double accuracy, double maxStep)
       : system(M.system), muscles(M.muscles), matter(M.matter), accuracy(accuracy), maxStep(maxStep) {
@@ -58,16 +76,15 @@ struct CvodeStepper::Impl {
     work.setTime(t);
     SimTK::Vector& Y = work.updY();
     const int n = Y.size();
-    for (int i = 0; i < n; ++i) Y[i] = yv[i];
+    copyVector(yv, Y);
     try {
       system.realize(work, SimTK::Stage::Acceleration);
     } catch (const std::exception& e) {
       lastError = e.what();
       return false;
     }
-    const SimTK::Vector& Yd = work.getYDot();
+    copyVector(work.getYDot(), ydot);
     for (int i = 0; i < n; ++i) {
-      ydot[i] = Yd[i];
       if (!std::isfinite(ydot[i])) {
         lastError = "non-finite derivative of state " + std::to_string(i) + " at t = " + std::to_string(t) + " s";
         return false;
@@ -178,8 +195,7 @@ void CvodeStepper::stepTo(double t) {
                              " s" + (m->lastError.empty() ? "" : ": " + m->lastError));
   }
   m->out.setTime(tret);
-  SimTK::Vector& Y = m->out.updY();
-  for (int i = 0; i < Y.size(); ++i) Y[i] = NV_Ith_S(m->y, i);
+  copyVector(N_VGetArrayPointer(m->y), m->out.updY());
 }
 
 const SimTK::State& CvodeStepper::getState() const { return m->out; }

@@ -101,7 +101,9 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   Recorder recorder(M);
   std::unique_ptr<TimeseriesWriter> writer;
   if (opt.write_files) writer = std::make_unique<TimeseriesWriter>(opt.out_dir, recorder.columns());
-  const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity;
+  // Dynamics at least: the muscles' readings are cached from that stage on; below it every one of
+  // the ~200 muscle reads of a row would evaluate all muscles again.
+  const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Dynamics;
 
   SimTK::State s0 = M.makeInitialState();
   std::unique_ptr<Stepper> integ = makeStepper(M);   // app/simulation/stepper.h
