@@ -54,6 +54,31 @@ class KinematicsMemo {
   std::vector<double> m_q, m_u;
 };
 
+// Remembers q of one evaluation (for what depends on positions only).
+class PositionMemo {
+ public:
+  bool matches(const SimTK::State& s) const {
+    if (!m_valid) return false;
+    const SimTK::Vector& q = s.getQ();
+    if (size_t(q.size()) != m_q.size()) return false;
+    if (q.hasContiguousData()) return std::memcmp(q.getContiguousScalarData(), m_q.data(), m_q.size() * sizeof(double)) == 0;
+    for (int i = 0; i < q.size(); ++i)
+      if (q[i] != m_q[size_t(i)]) return false;
+    return true;
+  }
+  void store(const SimTK::State& s) {
+    const SimTK::Vector& q = s.getQ();
+    m_q.resize(size_t(q.size()));
+    for (int i = 0; i < q.size(); ++i) m_q[size_t(i)] = q[i];
+    m_valid = true;
+  }
+  void invalidate() { m_valid = false; }
+
+ private:
+  bool m_valid = false;
+  std::vector<double> m_q;
+};
+
 }  // namespace spine
 
 namespace spine {

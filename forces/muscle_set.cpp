@@ -77,8 +77,15 @@ const MuscleSet::Evaluation& MuscleSet::evaluate(const SimTK::State& s) const {
     return SimTK::Value<Evaluation>::downcast(m_forces.getCacheEntry(s, m_cache));
   Evaluation& ev = SimTK::Value<Evaluation>::updDowncast(m_forces.updCacheEntry(s, m_cache));
   const int n = size();
-  if (!m_memoGeometry || !m_kinematicsMemo.matches(s)) {
+  // The path geometry depends on q only, the lengthening speeds on q and u: the Jacobian columns
+  // of u and of the muscle states reuse the geometry.
+  if (!m_memoGeometry || !m_positionMemo.matches(s)) {
     m_memoGeometry = makeGeometry(s);
+    m_positionMemo.store(s);
+    m_kinematicsMemo.invalidate();
+  }
+  if (!m_kinematicsMemo.matches(s)) {
+    calcSpeeds(s, *m_memoGeometry, m_memoSpeeds);
     m_kinematicsMemo.store(s);
   }
   ev.geometry = m_memoGeometry;
@@ -106,11 +113,12 @@ const MuscleSet::Evaluation& MuscleSet::evaluate(const SimTK::State& s) const {
     ev.l_ce[i] = z[m_z0 + 2 * i + 1] * m.params.l_CE_opt;
     LawMemo& lm = m_lawMemo[i];
     const Path& p = ev.geometry->paths[i];
-    if (lm.l_mtc != p.length || lm.v_mtc != p.speed || lm.gamma != ev.gamma[i] || lm.l_ce != ev.l_ce[i]) {
+    const double speed = m_memoSpeeds[size_t(i)];
+    if (lm.l_mtc != p.length || lm.v_mtc != speed || lm.gamma != ev.gamma[i] || lm.l_ce != ev.l_ce[i]) {
       lm.q = activity(i, ev.gamma[i], ev.l_ce[i]);
-      lm.dyn = law::calcMuscle(m.constants, ev.l_ce[i], p.length, p.speed, lm.q);
+      lm.dyn = law::calcMuscle(m.constants, ev.l_ce[i], p.length, speed, lm.q);
       lm.l_mtc = p.length;
-      lm.v_mtc = p.speed;
+      lm.v_mtc = speed;
       lm.gamma = ev.gamma[i];
       lm.l_ce = ev.l_ce[i];
     }
@@ -118,7 +126,7 @@ const MuscleSet::Evaluation& MuscleSet::evaluate(const SimTK::State& s) const {
     ev.dyn[i] = lm.dyn;
     ev.v_ce[i] = ev.dyn[i].dl_CE;
     ev.l_mtc[i] = p.length;
-    ev.v_mtc[i] = p.speed;
+    ev.v_mtc[i] = speed;
   }
   if (m_stim) m_stim->calcStimulation(s, MuscleSignals{ev.l_ce, ev.v_ce, ev.l_mtc, ev.v_mtc}, ev.stim);
   m_forces.markCacheValueRealized(s, m_cache);
@@ -131,20 +139,59 @@ std::shared_ptr<const MuscleSet::PathGeometry> MuscleSet::makeGeometry(const Sim
   auto g = std::make_shared<PathGeometry>();
   g->paths.resize(size_t(size()));
   g->unitForces.reserve(m_unitStart.back());
+  g->arms.resize(m_unitStart.back());
+  g->segments.resize(m_unitStart.back());   // one per point; a muscle's last one unused
   for (int i = 0; i < size(); ++i) {
-    g->paths[size_t(i)] = path(bk, i);
+    const std::vector<LineStation>& pts = m_muscles[i].path;
+    const size_t np = pts.size(), k0 = m_unitStart[size_t(i)];
+    Vec3* r = &g->arms[k0];
+    Vec3* e = &g->segments[k0];
+    Path& p = g->paths[size_t(i)];
+    // Each station and each segment once.
+    Vec3 xPrev;
+    for (size_t k = 0; k < np; ++k) {
+      const SimTK::Transform& X = bk.X_GB(pts[k].body);
+      r[k] = X.R() * pts[k].station;
+      const Vec3 x = X.p() + r[k];
+      if (k > 0) {
+        const Vec3 d = x - xPrev;
+        const double len = d.norm();
+        e[k - 1] = len > 0 ? d / len : Vec3(0);
+        p.length += len;
+      }
+      xPrev = x;
+    }
+    p.e_first = e[0];
     // Each segment pulls its two end points towards each other: point k feels e_k - e_{k-1} per
     // newton, with e_k the unit vector from point k to point k+1.
-    const std::vector<LineStation>& pts = m_muscles[i].path;
-    for (size_t k = 0; k < pts.size(); ++k) {
+    for (size_t k = 0; k < np; ++k) {
       Vec3 f(0);
-      if (k + 1 < pts.size()) f += calcLineKinematics(bk, pts[k], pts[k + 1]).e_G;
-      if (k > 0) f -= calcLineKinematics(bk, pts[k - 1], pts[k]).e_G;
-      const Vec3 r_G = bk.X_GB(pts[k].body).R() * pts[k].station;
-      g->unitForces.emplace_back(pts[k].body, SimTK::SpatialVec(r_G % f, f));
+      if (k + 1 < np) f += e[k];
+      if (k > 0) f -= e[k - 1];
+      g->unitForces.emplace_back(pts[k].body, SimTK::SpatialVec(r[k] % f, f));
     }
   }
   return g;
+}
+
+void MuscleSet::calcSpeeds(const SimTK::State& s, const PathGeometry& g, std::vector<double>& speeds) const {
+  const int nb = m_matter.getNumBodies();
+  m_bodyVelocities.resize(size_t(nb));
+  for (SimTK::MobilizedBodyIndex b(0); b < nb; ++b) m_bodyVelocities[b] = m_matter.getMobilizedBody(b).getBodyVelocity(s);
+  speeds.assign(size_t(size()), 0.0);
+  for (int i = 0; i < size(); ++i) {
+    const std::vector<LineStation>& pts = m_muscles[i].path;
+    const size_t k0 = m_unitStart[size_t(i)];
+    double speed = 0;
+    Vec3 vPrev;
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const SimTK::SpatialVec& V = m_bodyVelocities[pts[k].body];
+      const Vec3 v = V[1] + V[0] % g.arms[k0 + k];
+      if (k > 0) speed += ~g.segments[k0 + k - 1] * (v - vPrev);
+      vPrev = v;
+    }
+    speeds[size_t(i)] = speed;
+  }
 }
 
 void MuscleSet::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -209,7 +256,7 @@ MuscleReading MuscleSet::read(const SimTK::State& s, int i) const {
   const Evaluation& ev = evaluate(s);
   MuscleReading r;
   r.l_mtc = ev.geometry->paths[i].length;
-  r.v_mtc = ev.geometry->paths[i].speed;
+  r.v_mtc = ev.v_mtc[i];
   r.l_ce = ev.l_ce[i];
   r.v_ce = ev.v_ce[i];
   r.gamma = ev.gamma[i];

@@ -108,7 +108,7 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
  private:
   struct Evaluation;   // per-state results shared by calcForce and realizeAcceleration (cache entry)
   const Evaluation& evaluate(const SimTK::State& s) const;
-  struct Path { double length = 0, speed = 0; SimTK::Vec3 e_first; };
+  struct Path { double length = 0, speed = 0; SimTK::Vec3 e_first; };   // speed: only path() fills it
   Path path(const BodyKinematics& bk, int i) const;
   double activity(int i, double gamma, double l_ce) const;
 
@@ -135,7 +135,13 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
     // Spatial force on each path point's body per newton of MTC tension: muscle i owns entries
     // [m_unitStart[i], m_unitStart[i+1]).
     std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::SpatialVec>> unitForces;
+    std::vector<SimTK::Vec3> arms;       // per path point: from its body's origin, in G
+    std::vector<SimTK::Vec3> segments;   // per path point k < last: unit vector from k to k+1
   };
+  void calcSpeeds(const SimTK::State& s, const PathGeometry& g, std::vector<double>& speeds) const;
+  mutable PositionMemo m_positionMemo;          // q of m_memoGeometry
+  mutable std::vector<double> m_memoSpeeds;     // lengthening speeds at m_kinematicsMemo's (t, q, u)
+  mutable std::vector<SimTK::SpatialVec> m_bodyVelocities;
   std::shared_ptr<const PathGeometry> makeGeometry(const SimTK::State& s) const;
   mutable std::shared_ptr<const PathGeometry> m_memoGeometry;
   std::vector<size_t> m_unitStart;   // fixed by the paths' point counts

@@ -1,6 +1,7 @@
 #include "app/simulation/cvode_stepper.h"
 
 #include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
@@ -32,6 +33,12 @@ void copyVector(const SimTK::Vector& from, double* to) {
   } else {
     for (int i = 0; i < from.size(); ++i) to[i] = from[i];
   }
+}
+bool equalTo(const SimTK::Vector& v, const double* data) {
+  if (v.hasContiguousData()) return std::equal(v.getContiguousScalarData(), v.getContiguousScalarData() + v.size(), data);
+  for (int i = 0; i < v.size(); ++i)
+    if (v[i] != data[i]) return false;
+  return true;
 }
 }  // namespace
 
@@ -73,10 +80,19 @@ struct CvodeStepper::Impl {
 
   bool derivative(double t, const double* yv, double* ydot) {
     ++evaluations;
-    work.setTime(t);
-    SimTK::Vector& Y = work.updY();
-    const int n = Y.size();
-    copyVector(yv, Y);
+    // Write only what changed: Simbody then keeps the kinematics of unchanged q (the Jacobian's u
+    // and muscle-state columns) and unchanged u (its muscle-state columns).
+    const int n = work.getNY(), nq = work.getNQ(), nu = work.getNU();
+    const bool sameT = work.getTime() == t;
+    const bool sameQ = sameT && equalTo(work.getQ(), yv);
+    const bool sameU = sameQ && equalTo(work.getU(), yv + nq);
+    if (!sameT) work.setTime(t);
+    if (!sameQ) {
+      copyVector(yv, work.updY());
+    } else {
+      if (!sameU) copyVector(yv + nq, work.updU());
+      copyVector(yv + nq + nu, work.updZ());
+    }
     try {
       system.realize(work, SimTK::Stage::Acceleration);
     } catch (const std::exception& e) {
@@ -159,6 +175,13 @@ struct CvodeStepper::Impl {
     ls->ops->solve = lsSolve;
     check(CVodeSetLinearSolver(mem, ls, A), "CVodeSetLinearSolver");
     check(CVodeSetLinSysFn(mem, linsys), "CVodeSetLinSysFn");
+    // BDF order at most 2 (A-stable): the lightly damped stiff modes (discs, contacts) pushed
+    // orders 3-5 into their stability limits -- 2051 steps for the flexion run at order <= 5,
+    // 795 at order <= 2, 6301 vs 900 for 5 s of stance (docs/performance.md).
+    check(CVodeSetMaxOrd(mem, 2), "CVodeSetMaxOrd");
+    // A new Jacobian only when Newton fails to converge (or after 1000 steps), not every 51
+    // steps: the model's Jacobian changes slowly, and each one costs ~87 evaluations.
+    if (CVodeSetJacEvalFrequency(mem, 1000) != CVLS_SUCCESS) throw std::runtime_error("CVodeSetJacEvalFrequency failed");
     jac = std::make_unique<StructuredJacobian>(matter, muscles, s);
   }
 };

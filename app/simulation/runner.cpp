@@ -170,10 +170,15 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   record(integ->getState());
   // The last state that came out of a step finite: a failing state is often all NaN, or the
   // failure happened inside a step, so the element at fault shows only at this earlier state.
-  SimTK::State lastGood = integ->getState();
+  // Kept as time and Y: copying a whole State (all its cache) at every check was a quarter of a run.
+  double tGood = integ->getTime();
+  SimTK::Vector yGood = integ->getState().getY();
   auto cause = [&](const SimTK::State& s) {
     std::string d = diagnose(M, s);
     if (!stateIsFinite(s) || d.rfind("no element", 0) == 0) {
+      SimTK::State lastGood = integ->getState();
+      lastGood.setTime(tGood);
+      lastGood.updY() = yGood;
       const std::string g = diagnose(M, lastGood);
       if (g.rfind("no element", 0) != 0)
         d += "; at the last finite state (t = " + std::to_string(lastGood.getTime()) + " s): " + g;
@@ -199,7 +204,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
                                         cause(s));
     if (!stateIsFinite(s))
       return finish(false, "error", "non-finite state at t = " + std::to_string(t) + " s: " + cause(s));
-    lastGood = s;
+    tGood = t;
+    yGood = s.getY();
     M.system.realize(s, SimTK::Stage::Velocity);
     recordFeedback(s);
     progress.update(t, integ->statistics().steps, settling ? "settling" : "running ");
