@@ -41,7 +41,7 @@
   </muscles>
   <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01"/>          <!-- App. 8 -->
   <initial drop_height_mm="0" vz="0" spine_equilibrium="gravity" contact_preload="true"/>
-  <integrator type="cpodes" accuracy="1e-4"/>
+  <integrator type="cvode" accuracy="1e-4"/>   <!-- CVODE with the structured Jacobian; agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="2"/>
   <stop event="heel_liftoff" threshold="0.5" after_settle="true"/>   <!-- t_sim,end -->
   <stop time="3"/>                                                   <!-- safety limit -->

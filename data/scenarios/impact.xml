@@ -17,9 +17,11 @@
   - Hips and knees locked straight: the leg muscles are not modelled in this run, so nothing else
     would hold the legs during the 60 ms after touch-down.
   - Ligaments on (passive structures of the spine, as in the paper's full model); no muscles.
-  - Accuracy 1e-5 and a 0.1 ms step limit: the contact builds up within a few milliseconds and
+  - Accuracy 1e-6 and a 0.1 ms step limit: the contact builds up within a few milliseconds and
     the paper resolves acceleration peaks 0.01 ms apart; the step limit keeps the integrator from
-    stepping over the touch-down at about 0.040 s after the smooth free fall.
+    stepping over the touch-down at about 0.040 s after the smooth free fall. 1e-6, not 1e-5: with
+    linear-M discs L5's acceleration has two maxima 0.1 % apart (44.3 and 45.8 ms), and at 1e-5
+    the cvode integrator ranks them the other way round than at 1e-6 (both CPodes and cvode).
 -->
 <scenario name="impact"
           description="Appendix 8: free fall from 8 mm onto both heels, bony masses, ankles braced">
@@ -36,7 +38,7 @@
   <ligaments enabled="true"/>
   <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01"/>          <!-- App. 8: k = 4e5 N/m, k/v = 4e5 N s/m^2 -->
   <initial drop_height_mm="8" vz="0" spine_equilibrium="internal"/>  <!-- heels 8 mm up, at rest; spine balanced against the ligament pre-tension -->
-  <integrator type="cpodes" accuracy="1e-5" max_step="1e-4"/>
+  <integrator type="cvode" accuracy="1e-6" max_step="1e-4"/>   <!-- agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="false"/>                                  <!-- the fall starts at t = 0 -->
   <stop time="0.1"/>                                         <!-- touch-down ~0.040 s, Fig. 14 ends at 0.07 s -->
   <output interval="1e-4" sto="true" accelerations="true" ligaments="true" muscles="false"/>

@@ -22,7 +22,7 @@
   </muscles>
   <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01"/>
   <initial drop_height_mm="0" spine_equilibrium="gravity" contact_preload="true"/>
-  <integrator type="cpodes" accuracy="1e-4"/>
+  <integrator type="cvode" accuracy="1e-4"/>   <!-- CVODE with the structured Jacobian; agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="2"/>
   <stop time="5"/>                                          <!-- absolute time, settling included -->
   <output interval="1e-3" sto="true" ligaments="false" muscles="false"/>

@@ -25,7 +25,7 @@
        The static forces do not depend on the damping. -->
   <contact k="4e5" v="0.003" mu="0.8" v_slip="0.01"/>
   <initial drop_height_mm="0" vz="0"/>
-  <integrator type="cpodes" accuracy="1e-4"/>
+  <integrator type="cvode" accuracy="1e-4"/>   <!-- CVODE with the structured Jacobian; agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="0.5"/>
   <stop time="1.0"/>
   <output interval="1e-3" sto="true" accelerations="false" ligaments="false" muscles="false"/>

@@ -620,7 +620,7 @@ TEST_CASE("error: unknown names list the allowed values", "[scenario][error]") {
   checkBodyError("<discs>\n<level name=\"L4L5\" variant=\"bushing\"/>\n</discs>", 3, "level@variant",
                  "one of: nonlinear, linear-GM, linear-H, linear-M");
   checkBodyError("<integrator type=\"rk4\"/>", 2, "integrator@type",
-                 "one of: cpodes, rk-merson, rk3, semi-explicit-euler2");
+                 "one of: cpodes, cvode, rk-merson, rk3, semi-explicit-euler2");
   checkBodyError("<subject mass=\"68\" height=\"1.78\" sex=\"m\"/>", 2, "subject@sex",
                  "one of: male, female");
   const auto joint = errorOf(wrap("<locks>\n<lock joint=\"ankle_right\"/>\n</locks>"));
@@ -782,7 +782,8 @@ TEST_CASE("shipped impact.xml is the Appendix 8 heel impact", "[scenario][data]"
     else
       CHECK(l.angle == 0);
   }
-  CHECK(s.integrator == spine::IntegratorKind::CPodes);
+  CHECK(s.integrator == spine::IntegratorKind::Cvode);   // validated against CPodes: test/validation/cvode_agreement_test.cpp
+  CHECK(s.accuracy == 1e-6);
   REQUIRE(s.stops.size() == 1);
   CHECK(s.stops[0].kind == "time");
   CHECK(s.stops[0].value == 0.1);
