@@ -1,9 +1,11 @@
-// SUNDIALS' CVODE (variable-order BDF, Newton) driving the Simbody model directly: the state
-// derivative is Simbody's (set time and Y, realize to Acceleration, read the Y derivative; free
-// joints use Euler angles and locks are Weld mobilizers, so the model has no constraints and
-// y' = f(t, y) is a plain ODE). What differs from Simbody's CPodes (the reference):
+// SUNDIALS' CVODE (BDF, Newton) driving the Simbody model directly: the state derivative is
+// Simbody's (set time and Y, realize to Acceleration, read the Y derivative). Locks and fused
+// levels are Weld mobilizers, so the model has no constraints and y' = f(t, y) is a plain ODE;
+// the free joints' quaternions are not projected back to unit norm (Simbody normalizes a
+// quaternion where it uses one, and their exact motion keeps the norm). What differs from
+// Simbody's CPodes (the reference):
 //   - the Newton matrix comes from StructuredJacobian (app/simulation/structured_jacobian.h):
-//     ~87 derivative evaluations per Jacobian instead of 473, an 84 x 84 LU instead of 472 x 472;
+//     93 derivative evaluations per Jacobian instead of 479, a 90 x 90 LU instead of 478 x 478;
 //   - stepTo() does not end a step at the requested time: the state there is CVODE's
 //     interpolating polynomial (dense output), so output rows and event checks cost no steps.
 // SUNDIALS is linked statically with its symbols hidden (CMakeLists.txt): Simbody's math library

@@ -1,5 +1,5 @@
 // The Newton iteration matrix I - γJ of the model's ODE y' = f(t, y), built and solved with the
-// structure of the model instead of as a dense 472 x 472 matrix.
+// structure of the model instead of as a dense 478 x 478 matrix.
 //
 // y = [a | z_m]: z_m are the muscles' states (two per muscle, contiguous), a is everything else
 // (q, u and any other z). A muscle's states couple only to a and to themselves, and they act on the
@@ -8,9 +8,10 @@
 //              muscles at once give all blocks;
 //   ∂u̇/∂z_i    = M⁻¹ G_iᵀ ∂F_i/∂z_i, G_iᵀ the generalized force of 1 N of tension in muscle i,
 //              ∂F_i/∂z_i from the same two evaluations;  ∂q̇/∂z_m = 0;
-//   ∂f/∂a      by finite differences, one derivative evaluation per column (84 in the full model).
+//   ∂f/∂a      by finite differences, one derivative evaluation per column (90 in the full
+//              model: 48 q, 42 u).
 // The linear solve eliminates the block-diagonal muscle part (Schur complement), so only an
-// na x na matrix is LU-factored (84 x 84 instead of 472 x 472).
+// na x na matrix is LU-factored (90 x 90 instead of 478 x 478).
 #pragma once
 
 #include <functional>
