@@ -88,11 +88,13 @@ bool StructuredJacobian::compute(double t, const double* y, SimTK::State& work, 
 void StructuredJacobian::factor(double gamma) {
   m_gamma = gamma;
   // S = I - γ J_aa - γ² J_az D⁻¹ J_za, where J_az is non-zero only in the u rows: M⁻¹G F_z.
-  Eigen::MatrixXd S(m_na, m_na);
+  Eigen::MatrixXd& S = m_S;
+  S.resize(m_na, m_na);
   for (int r = 0; r < m_na; ++r) S.row(r) = -gamma * m_Ja.row(m_a[size_t(r)]);
   S.diagonal().array() += 1.0;
   if (m_nm > 0) {
-    Eigen::MatrixXd P(m_nm, m_na);   // per muscle: ∂F_i/∂z_i D_i⁻¹ ∂ż_i/∂a
+    Eigen::MatrixXd& P = m_P;   // per muscle: ∂F_i/∂z_i D_i⁻¹ ∂ż_i/∂a
+    P.resize(m_nm, m_na);
     for (int i = 0; i < m_nm; ++i) {
       const Eigen::Matrix2d D = Eigen::Matrix2d::Identity() - gamma * m_Jzz[size_t(i)];
       m_Dinv[size_t(i)] = D.inverse();

@@ -61,7 +61,8 @@ class StructuredJacobian {
   Eigen::MatrixXd m_W;             // 2nm x na: D⁻¹ ∂ż_m/∂a
   Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
 
-  // work vectors
+  // work space
+  Eigen::MatrixXd m_S, m_P;
   std::vector<double> m_f0, m_fp, m_yp, m_F0, m_Fp;
 };
 
