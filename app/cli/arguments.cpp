@@ -10,7 +10,7 @@ std::string usage() {
          "  spinesim run SCENARIO.xml [--out DIR] [--variant V] [--data DIR] [--quiet]\n"
          "  spinesim compare SCENARIO.xml [--out DIR] [--jobs N] [--no-report] [--data DIR]\n"
          "  spinesim info SCENARIO.xml [--json] [--data DIR]\n"
-         "  spinesim bench SCENARIO.xml [--integrators cpodes,rk-merson,rk3,semi-explicit-euler2] [--time T]\n"
+         "  spinesim bench SCENARIO.xml [--integrators cvode,cpodes,rk-merson,rk3,semi-explicit-euler2] [--time T]\n"
          "disc variants V: nonlinear, linear-GM, linear-H, linear-M\n";
 }
 

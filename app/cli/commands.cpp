@@ -157,7 +157,7 @@ int infoCommand(const Options& o) {
 int benchCommand(const Options& o) {
   Scenario sc = loadScenario(o);
   std::vector<std::string> names = o.integrators;
-  if (names.empty()) names = {"cpodes", "rk-merson"};
+  if (names.empty()) names = {"cvode", "cpodes"};   // ours and the reference
   if (o.bench_time > 0) {
     sc.stops.clear();
     StopCondition st;
