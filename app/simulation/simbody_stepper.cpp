@@ -1,9 +1,5 @@
 #include "app/simulation/simbody_stepper.h"
 
-#include "app/model/model.h"
-#include "app/simulation/cvode_stepper.h"
-#include "app/simulation/integrators.h"
-
 namespace spine {
 
 SimbodyStepper::SimbodyStepper(const SimTK::System& system, std::unique_ptr<SimTK::Integrator> integrator)
@@ -29,12 +25,6 @@ StepperStatistics SimbodyStepper::statistics() const {
     st.evaluations += m_integ->getNumRealizations();
   }
   return st;
-}
-
-std::unique_ptr<Stepper> makeStepper(Model& M) {
-  const Scenario& sc = M.scenario;
-  if (sc.integrator == IntegratorKind::Cvode) return std::make_unique<CvodeStepper>(M, sc.accuracy, sc.max_step);
-  return std::make_unique<SimbodyStepper>(M.system, makeIntegrator(sc.integrator, M.system, sc.accuracy, sc.max_step));
 }
 
 }  // namespace spine
