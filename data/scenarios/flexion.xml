@@ -48,7 +48,7 @@
   </muscles>
   <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01" layout="heel-two-balls"/>   <!-- App. 8; foot: see below -->
   <initial drop_height_mm="0" vz="0" spine_equilibrium="none" contact_preload="false" muscles="optimal"/>
-  <integrator type="cpodes" accuracy="1e-4"/>
+  <integrator type="cvode" accuracy="1e-4"/>   <!-- CVODE with the structured Jacobian; agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="2" max_com_speed="0.01"/>
   <stop event="heel_liftoff" threshold="0.5" after_settle="true"/>   <!-- t_sim,end -->
   <stop time="3"/>                                                   <!-- safety limit -->
