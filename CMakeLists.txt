@@ -6,9 +6,22 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -O2 without -DNDEBUG: Debian's Simbody 3.7 was built without NDEBUG, and some of its headers
-# change with it -- a model built with -DNDEBUG crashes inside realizeTopology (measured here).
+# No -DNDEBUG in any build type: Debian's Simbody 3.7 was built without NDEBUG, and its headers
+# change with it (the layout of CacheEntryInfo in StateImpl.h): code compiled with -DNDEBUG
+# corrupts memory in every model build (ASan: SEGV in StateImpl::allocateCacheEntryWithPrerequisites).
+# CMake's defaults for Release, RelWithDebInfo and MinSizeRel add it; they are replaced here, and
+# a -DNDEBUG given by hand is refused.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+set(CMAKE_CXX_FLAGS_MINSIZEREL "-Os")
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SPINE_BUILD_TYPE_UPPER)
+foreach(flags CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${SPINE_BUILD_TYPE_UPPER})
+  if("${${flags}}" MATCHES "NDEBUG")
+    message(FATAL_ERROR "${flags} contains NDEBUG (\"${${flags}}\"). spinesim cannot be built with NDEBUG: "
+      "Debian's Simbody was compiled without it and its headers (StateImpl.h, CacheEntryInfo) change layout "
+      "with it, so every model build would corrupt memory. Remove -DNDEBUG.")
+  endif()
+endforeach()
 # Warnings on; Simbody's Xml.h uses std::iterator (deprecated in C++17), silence only that.
 add_compile_options(-Wall -Wextra -Wno-deprecated-declarations -Wno-unused-parameter)
 
@@ -37,7 +50,7 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*/*.cpp)
 add_library(spine_app STATIC ${APP_SOURCES})
 target_include_directories(spine_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spine_app PUBLIC
-  SPINE_DATA_DIR="${SPINE_DATA_DIR}" SPINE_SCRIPTS_DIR="${SPINE_SCRIPTS_DIR}")
+  SPINE_DATA_DIR="${SPINE_DATA_DIR}" SPINE_SCRIPTS_DIR="${SPINE_SCRIPTS_DIR}" SPINESIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spine_app PUBLIC spine_forces spine_anthropometry tinyxml2::tinyxml2 ${Simbody_LIBRARIES})
 
 add_executable(spinesim app/main.cpp)
@@ -52,7 +65,7 @@ add_executable(spine_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(spine_unit_tests PRIVATE Catch2::Catch2WithMain spine_app)
 target_compile_definitions(spine_unit_tests PRIVATE SPINESIM_EXE="$<TARGET_FILE:spinesim>")
 add_dependencies(spine_unit_tests spinesim)   # test/app/cli_test.cpp runs the executable
-catch_discover_tests(spine_unit_tests TEST_PREFIX "unit: ")
+catch_discover_tests(spine_unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 file(GLOB VALIDATION_TEST_SOURCES CONFIGURE_DEPENDS test/validation/*_test.cpp)
 if(VALIDATION_TEST_SOURCES)

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   try {
     o = parseArguments(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "spinesim: %s\n\n%s", e.what(), usage().c_str());
+    std::fprintf(stderr, "spinesim: %s\n", e.what());
+    if (argc < 2) std::fprintf(stderr, "\n%s", usage().c_str());
     return 2;
   }
   try {
@@ -19,7 +20,11 @@ int main(int argc, char** argv) {
     if (o.command == "compare") return compareCommand(o);
     if (o.command == "info") return infoCommand(o);
     if (o.command == "bench") return benchCommand(o);
-    std::fprintf(stdout, "%s", usage().c_str());
+    if (o.command == "version") {
+      std::fputs(versionText().c_str(), stdout);
+      return 0;
+    }
+    std::fputs((o.help_for.empty() ? usage() : commandHelp(o.help_for)).c_str(), stdout);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "spinesim: %s\n", e.what());

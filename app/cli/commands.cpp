@@ -1,16 +1,26 @@
 #include "app/cli/commands.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <map>
 
 #include "app/model/model.h"
+#include "app/output/checked_file.h"
 #include "app/output/json_writer.h"
+#include "app/output/run_folder.h"
 #include "app/scenario/scenario_reader.h"
+#include "app/simulation/guards.h"
+#include "app/simulation/interrupt.h"
 #include "app/simulation/runner.h"
 #include "forces/contact_set.h"
 #include "forces/disc_set.h"
@@ -23,6 +33,7 @@ namespace {
 
 std::string dataDir(const Options& o) { return o.data_dir.empty() ? std::string(SPINE_DATA_DIR) : o.data_dir; }
 
+// The scenario as read, with the command line's --variant and --time applied.
 Scenario loadScenario(const Options& o) {
   Scenario sc = readScenario(o.scenario);
   if (!o.variant.empty()) {
@@ -31,7 +42,34 @@ Scenario loadScenario(const Options& o) {
     sc.discs.variant = *v;
     sc.discs.per_level.clear();
   }
+  if (o.stop_time > 0) {
+    sc.stops.clear();
+    StopCondition st;
+    st.kind = "time";
+    st.value = o.stop_time;
+    sc.stops.push_back(st);
+    refuseRunawayCost(sc);   // the new stop may ask for more rows than the scenario's
+  }
   return sc;
+}
+
+// Starts `argv` as a child process (no shell: every argument reaches it as it is) with stdout
+// and stderr sent to `logFile` when given. Throws with the system's reason if it cannot.
+pid_t spawn(const std::vector<std::string>& argv, const std::string& logFile) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!logFile.empty()) {
+    posix_spawn_file_actions_addopen(&actions, 1, logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  }
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) throw std::runtime_error(withSystemReason("cannot start " + argv[0], err));
+  return pid;
 }
 
 std::string defaultOut(const Scenario& sc, const Options& o) {
@@ -54,12 +92,35 @@ const DiscVariant kAllVariants[] = {DiscVariant::Nonlinear, DiscVariant::LinearG
 
 int runCommand(const Options& o) {
   const Scenario sc = loadScenario(o);
-  auto model = buildModel(sc, dataDir(o));
   RunOptions ro;
   ro.out_dir = defaultOut(sc, o);
   ro.progress = !o.quiet && isatty(2);
-  const RunResult r = runScenario(*model, ro);
+  installInterruptHandlers();
+  // Claimed before the model is built: a failure there must not leave an old summary standing.
+  claimRunFolder(ro.out_dir, summaryIdentity(sc));
+  RunResult r;
+  try {
+    auto model = buildModel(sc, dataDir(o));
+    r = runScenario(*model, ro);
+  } catch (const std::exception& e) {
+    // Whatever ends the run from here on ends it with a summary carrying the message.
+    const bool output = dynamic_cast<const OutputError*>(&e) != nullptr;
+    Json j = summaryIdentity(sc);
+    j["end_reason"] = output ? "output_error" : "error";
+    j["message"] = e.what();
+    try {
+      writeSummary(ro.out_dir, j);
+    } catch (const OutputError& e2) {
+      std::fprintf(stderr, "spinesim: %s\n", e2.what());
+    }
+    if (output) {
+      std::fprintf(stderr, "spinesim: %s\n", e.what());
+      return 1;
+    }
+    throw;   // bad model data and the like: main reports it with exit code 2
+  }
   printRunLine(sc, r, ro.out_dir);
+  if (r.end_reason == "interrupted") return 128 + interruptSignal();
   return r.ok ? 0 : 1;
 }
 
@@ -69,9 +130,29 @@ int compareCommand(const Options& o) {
   std::map<pid_t, std::string> running;
   std::vector<std::string> runDirs;
   int failures = 0;
+  // The runs are started from this very executable (argv[0] may be a bare name found in PATH).
+  std::string self = o.self;
+  {
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) self = exe.string();
+  }
+  // Ctrl-C reaches the children through the terminal's process group; a SIGTERM to this process
+  // alone is passed on, so every run ends with its summary.
+  installInterruptHandlers(false);
+  bool forwarded = false;
   auto waitOne = [&]() {
     int status = 0;
-    const pid_t pid = ::wait(&status);
+    pid_t pid = -1;
+    while (true) {
+      if (interruptRequested() && !forwarded) {
+        // SIGTERM, whichever signal came: a child hit by Ctrl-C too would die of a second SIGINT
+        for (const auto& kv : running) ::kill(kv.first, SIGTERM);
+        forwarded = true;
+      }
+      pid = ::waitpid(-1, &status, 0);
+      if (pid >= 0 || errno != EINTR) break;
+    }
     if (pid <= 0) return;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     std::printf("  %-10s %s\n", running[pid].c_str(), ok ? "done" : "FAILED (see its log.txt)");
@@ -87,25 +168,31 @@ int compareCommand(const Options& o) {
     const std::string dir = out + "/" + name;
     runDirs.push_back(dir);
     if (int(running.size()) >= o.jobs) waitOne();
-    std::string cmd = "mkdir -p '" + dir + "' && exec '" + o.self + "' run '" + o.scenario + "' --variant " + name +
-                      " --out '" + dir + "' --quiet" + (o.data_dir.empty() ? "" : " --data '" + o.data_dir + "'") +
-                      " > '" + dir + "/log.txt' 2>&1";
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-      std::_Exit(127);
-    }
-    running[pid] = name;
+    if (interruptRequested()) break;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw OutputError("cannot create folder " + dir + ": " + ec.message());
+    std::vector<std::string> argv = {self, "run", o.scenario, "--variant", name, "--out", dir, "--quiet"};
+    if (!o.data_dir.empty()) argv.insert(argv.end(), {"--data", o.data_dir});
+    running[spawn(argv, dir + "/log.txt")] = name;
   }
   while (!running.empty()) waitOne();
+  if (interruptRequested()) {
+    std::printf("interrupted by %s: the runs ended with end_reason \"interrupted\"; no report\n", interruptSignalName());
+    return 128 + interruptSignal();
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("4 runs finished in %.1f wall s (%d failed)\n", wall, failures);
   if (o.report) {
-    std::string cmd = "python3 '" + std::string(SPINE_SCRIPTS_DIR) + "/report.py' --out '" + out + "/report'";
-    for (const std::string& d : runDirs) cmd += " '" + d + "'";
-    std::printf("report: %s\n", cmd.c_str());
+    std::vector<std::string> argv = {"python3", std::string(SPINE_SCRIPTS_DIR) + "/report.py", "--out", out + "/report"};
+    argv.insert(argv.end(), runDirs.begin(), runDirs.end());
+    std::printf("report: python3 %s/report.py --out %s/report ...\n", SPINE_SCRIPTS_DIR, out.c_str());
     std::fflush(stdout);
-    if (std::system(cmd.c_str()) != 0) {
+    int status = 0;
+    const pid_t pid = spawn(argv, "");
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       std::fprintf(stderr, "spinesim: the report script failed\n");
       return 1;
     }
@@ -155,16 +242,9 @@ int infoCommand(const Options& o) {
 }
 
 int benchCommand(const Options& o) {
-  Scenario sc = loadScenario(o);
+  const Scenario sc = loadScenario(o);
   std::vector<std::string> names = o.integrators;
   if (names.empty()) names = {"cpodes", "rk-merson"};
-  if (o.bench_time > 0) {
-    sc.stops.clear();
-    StopCondition st;
-    st.kind = "time";
-    st.value = o.bench_time;
-    sc.stops.push_back(st);
-  }
   std::printf("%-22s %10s %12s %10s %14s %14s %s\n", "integrator", "sim_s", "wall_s", "wall/sim", "steps",
               "force_evals", "end");
   int rc = 0;

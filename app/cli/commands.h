@@ -1,5 +1,7 @@
 // The spinesim sub-commands: run, compare, info, bench. Each returns the process exit code:
-// 0 success, 1 the simulation failed (diverged), 2 bad input (usage, scenario, data files).
+// 0 success; 1 the run did not succeed (it diverged, was implausible, hit its wall-time limit or
+// could not write its output); 2 bad input (usage, scenario, data files); 128 + n interrupted by
+// signal n (130 SIGINT, 143 SIGTERM), after writing the summary.
 #pragma once
 
 #include <string>
@@ -8,23 +10,27 @@
 namespace spine::cli {
 
 struct Options {
-  std::string command;         // run | compare | info | bench
+  std::string command;         // run | compare | info | bench | help | version
+  std::string help_for;        // command whose --help was asked ("" = the general usage)
   std::string scenario;        // path to the scenario XML
   std::string out_dir;         // --out
   std::string data_dir;        // --data (default: the source tree's data/)
   std::string variant;         // --variant: override the scenario's disc variant
   std::vector<std::string> integrators;   // bench --integrators a,b
-  double bench_time = -1;      // bench --time: simulated seconds (default: the scenario's)
+  double stop_time = -1;       // run/bench --time: simulated seconds (default: the scenario's stops)
   int jobs = 2;                // compare --jobs
   bool json = false;           // info --json
-  bool quiet = false;          // no progress line
+  bool quiet = false;          // run --quiet: no progress line
   bool report = true;          // compare --no-report
   std::string self;            // argv[0], to start child runs
 };
 
-// Parses argv; throws std::invalid_argument with a usage hint on bad arguments.
+// Parses argv; throws std::invalid_argument with a one-line message on bad arguments: an unknown
+// command or option, an option the command does not take, a missing or malformed value.
 Options parseArguments(int argc, char** argv);
-std::string usage();
+std::string usage();                               // all commands
+std::string commandHelp(const std::string& command);   // one command with its options
+std::string versionText();
 
 int runCommand(const Options& o);
 int compareCommand(const Options& o);

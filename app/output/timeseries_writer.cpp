@@ -1,39 +1,62 @@
 #include "app/output/timeseries_writer.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
+
+#include "app/output/checked_file.h"
 
 namespace spine {
 
 TimeseriesWriter::TimeseriesWriter(const std::string& dir, std::vector<std::string> columns)
-    : m_dir(dir), m_columns(std::move(columns)), m_csv(dir + "/timeseries.csv") {
-  if (!m_csv) throw std::runtime_error("cannot write " + dir + "/timeseries.csv");
-  for (size_t i = 0; i < m_columns.size(); ++i) m_csv << (i ? "," : "") << m_columns[i];
-  m_csv << '\n';
-  m_csv.flush();
+    : m_dir(dir), m_columns(std::move(columns)) {
+  m_csv = std::make_unique<CheckedFile>(dir + "/timeseries.csv");
+  std::string header;
+  for (size_t i = 0; i < m_columns.size(); ++i) header += (i ? "," : "") + m_columns[i];
+  header += '\n';
+  m_csv->write(header);   // a folder that cannot take the header is an error before the run starts
+  m_bytes = (long long)header.size();
+}
+
+TimeseriesWriter::~TimeseriesWriter() = default;
+
+std::string TimeseriesWriter::formatRow(const std::vector<double>& values) {
+  std::string line;
+  line.reserve(values.size() * 16);
+  char buf[32];
+  for (size_t i = 0; i < values.size(); ++i) {
+    const int n = std::snprintf(buf, sizeof buf, "%.9g", values[i]);
+    if (i) line += ',';
+    line.append(buf, size_t(n));
+  }
+  line += '\n';
+  return line;
 }
 
 void TimeseriesWriter::writeRow(const std::vector<double>& values) {
   if (values.size() != m_columns.size())
     throw std::logic_error("timeseries row has " + std::to_string(values.size()) + " values for " +
                            std::to_string(m_columns.size()) + " columns");
-  char buf[32];
-  for (size_t i = 0; i < values.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.9g", values[i]);
-    if (i) m_csv << ',';
-    m_csv << buf;
+  if (failed()) return;
+  const std::string line = formatRow(values);
+  try {
+    m_csv->write(line);
+  } catch (const OutputError& e) {
+    m_csv->truncate(m_bytes);   // no torn row: the file ends with the last complete one
+    m_error = e.what();
+    return;
   }
-  m_csv << '\n';
-  m_csv.flush();
+  m_bytes += (long long)line.size();
   ++m_rows;
 }
 
 void TimeseriesWriter::writeSto(const std::string& tableName) const {
-  std::ifstream in(m_dir + "/timeseries.csv");
-  std::ofstream out(m_dir + "/timeseries.sto");
-  if (!in || !out) throw std::runtime_error("cannot write " + m_dir + "/timeseries.sto");
-  out << tableName << "\nversion=1\nnRows=" << m_rows << "\nnColumns=" << m_columns.size()
-      << "\ninDegrees=no\nendheader\n";
+  const std::string csvPath = m_dir + "/timeseries.csv";
+  std::ifstream in(csvPath);
+  if (!in) throw OutputError(withSystemReason("cannot read " + csvPath + " back for the .sto", errno));
+  std::string out = tableName + "\nversion=1\nnRows=" + std::to_string(m_rows) +
+                    "\nnColumns=" + std::to_string(m_columns.size()) + "\ninDegrees=no\nendheader\n";
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {
@@ -43,8 +66,11 @@ void TimeseriesWriter::writeSto(const std::string& tableName) const {
       header = false;
       if (line.rfind("time_s", 0) == 0) line = "time" + line.substr(6);
     }
-    out << line << '\n';
+    out += line;
+    out += '\n';
   }
+  if (in.bad()) throw OutputError(withSystemReason("cannot read " + csvPath + " back for the .sto", errno));
+  writeFileAtomically(m_dir + "/timeseries.sto", out);
 }
 
 }  // namespace spine

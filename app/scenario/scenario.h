@@ -71,6 +71,19 @@ struct OutputSettings {
   bool ligaments = true, muscles = true;
 };
 
+// Plausibility guards and cost limits (<guards>, docs/reliability.md): a run beyond a bound stops
+// with end_reason "implausible"; a scenario beyond a cost limit is refused when it is read.
+struct GuardSettings {
+  bool enabled = true;               // the state checks (the cost limits always apply)
+  double below_ground = 0.05;        // m: a body frame origin this far below the ground plane
+  double max_penetration = 0.02;     // m: contact depth (App. 8's heel impact reaches ~2 mm)
+  double disc_translation = 6e-3;    // m: any |r| component, twice Eq. 1's fitted range of ~3 mm
+  double disc_rotation = 20 * 3.14159265358979323846 / 180;   // rad: any |phi|, twice ~10 deg
+  double max_rows = 1e5;             // rows of timeseries.csv up to the time stop
+  double min_feedback_delay = 1e-3;  // s: a λ delay > 0 below this is refused (sampled at delay/4)
+  double wall_time = 0;              // s of wall-clock time; 0 = no limit
+};
+
 struct Scenario {
   std::string file;          // path it was read from
   std::string name;
@@ -112,6 +125,7 @@ struct Scenario {
 
   std::vector<StopCondition> stops;
   OutputSettings output;
+  GuardSettings guards;
 };
 
 }  // namespace spine

@@ -42,7 +42,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 const Names kSections = {"subject", "discs",    "upper_body", "pelvis",     "masses",
                          "locks",   "joint_limits", "ligaments", "muscles",   "contact",    "initial",
-                         "integrator", "settle", "stop",      "output"};
+                         "integrator", "settle", "stop",      "output", "guards"};
 const Names kLumbarLevels = {"L5S1", "L4L5", "L3L4", "L2L3", "L1L2"};  // always present
 const std::string kThoracolumbarLevel = "T12L1";  // only with <upper_body joint="disc">
 const Names kHinges = {"hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"};
@@ -238,6 +238,8 @@ class Reader {
     const XMLElement* muscles = nullptr;
     const XMLElement* initial = nullptr;
     const XMLElement* settle = nullptr;
+    const XMLElement* output = nullptr;
+    const XMLElement* guards = nullptr;
     std::vector<const XMLElement*> stops;
     std::vector<const XMLElement*> locksGiven;  // the <lock> elements
   };
@@ -312,6 +314,8 @@ class Reader {
   void readSettle(const XMLElement* e, Scenario& s) const;
   void readStop(const XMLElement* e, Scenario& s) const;
   void readOutput(const XMLElement* e, Scenario& s) const;
+  void readGuards(const XMLElement* e, Scenario& s) const;
+  void checkCost(const Scenario& s, const XMLElement* root) const;
   void crossCheck(const Scenario& s) const;
 };
 
@@ -801,6 +805,53 @@ void Reader::readOutput(const XMLElement* e, Scenario& s) const {
   o.muscles = boolean(e, "muscles", o.muscles);
 }
 
+void Reader::readGuards(const XMLElement* e, Scenario& s) const {
+  checkAttributes(e, {"enabled", "below_ground", "below_ground_mm", "max_penetration", "max_penetration_mm",
+                      "disc_translation", "disc_translation_mm", "disc_rotation", "disc_rotation_deg",
+                      "max_rows", "min_feedback_delay", "wall_time"});
+  children(e, {});
+  GuardSettings& g = s.guards;
+  g.enabled = boolean(e, "enabled", g.enabled);
+  if (const auto v = quantity(e, "below_ground", Dim::Length, positive("m"))) g.below_ground = *v;
+  if (const auto v = quantity(e, "max_penetration", Dim::Length, positive("m"))) g.max_penetration = *v;
+  if (const auto v = quantity(e, "disc_translation", Dim::Length, positive("m"))) g.disc_translation = *v;
+  if (const auto v = quantity(e, "disc_rotation", Dim::Angle, openClosed(0, kPi, "rad"))) g.disc_rotation = *v;
+  optionalNumber(e, "max_rows", closed(1, 1e9, ""), g.max_rows);
+  optionalNumber(e, "min_feedback_delay", nonNegative("s"), g.min_feedback_delay);
+  optionalNumber(e, "wall_time", nonNegative("s"), g.wall_time);
+}
+
+// Runs whose cost runs away before they start (docs/reliability.md): too many rows, a feedback
+// history sampled too finely.
+void Reader::checkCost(const Scenario& s, const XMLElement* root) const {
+  double tEnd = -1;
+  std::size_t timeStop = 0;
+  for (std::size_t i = 0; i < s.stops.size(); ++i)
+    if (s.stops[i].kind == "time" && (tEnd < 0 || s.stops[i].value < tEnd)) {
+      tEnd = s.stops[i].value;
+      timeStop = i;
+    }
+  const double rows = tEnd < 0 ? 0 : std::floor(tEnd / s.output.interval) + 2;
+  if (rows > s.guards.max_rows) {
+    const XMLElement* at = m_at.output ? m_at.output : m_at.stops[timeStop];
+    const std::string where = "output every " + fmt(s.output.interval) + " s until the time stop at " +
+                              fmt(tEnd) + " s (line " + std::to_string(m_at.stops[timeStop]->GetLineNum()) +
+                              ") is " + fmt(rows) + " rows";
+    const std::string expected = "at most <guards max_rows=\"" + fmt(s.guards.max_rows) +
+                                 "\"> rows: a longer interval, an earlier stop, or a larger max_rows";
+    if (m_at.output && has(m_at.output, "interval")) failAt(at, "interval", where, expected);
+    failAt(at, where, expected);
+  }
+  const double delay = s.muscles.legs ? s.muscles.lambda_delay : 0;
+  if (delay > 0 && delay < s.guards.min_feedback_delay) {
+    const XMLElement* lambda = m_at.muscles ? m_at.muscles->FirstChildElement("lambda") : nullptr;
+    failAt(lambda ? lambda : root, "delay",
+           fmt(delay) + " s is below <guards min_feedback_delay=\"" + fmt(s.guards.min_feedback_delay) +
+               "\"> (the delayed signal is sampled every delay/4: the run would crawl)",
+           "delay=\"0\" (no delay) or a delay >= " + fmt(s.guards.min_feedback_delay) + " s");
+  }
+}
+
 // Checks between sections, once the whole file is read.
 void Reader::crossCheck(const Scenario& s) const {
   if (s.pelvis_fixed) {
@@ -873,6 +924,8 @@ Scenario Reader::parse(const std::string& xml) {
   m_at.muscles = section("muscles");
   m_at.initial = section("initial");
   m_at.settle = section("settle");
+  m_at.output = section("output");
+  m_at.guards = section("guards");
 
   // upper_body before discs: whether T12L1 exists depends on it.
   if (auto e = section("subject")) readSubject(e, s);
@@ -890,11 +943,13 @@ Scenario Reader::parse(const std::string& xml) {
   if (auto e = section("settle")) readSettle(e, s);
   for (const XMLElement* e : m_at.stops) readStop(e, s);
   if (auto e = section("output")) readOutput(e, s);
+  if (auto e = section("guards")) readGuards(e, s);
 
   if (s.stops.empty())
     failAt(root, "no <stop> element",
            "at least one <stop time=\"<s>\"/> or <stop event=\"heel_liftoff\"/>");
   crossCheck(s);
+  checkCost(s, root);
   return s;
 }
 

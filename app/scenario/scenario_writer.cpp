@@ -153,6 +153,16 @@ std::string formatScenario(const Scenario& s) {
   setBool(output, "ligaments", s.output.ligaments);
   setBool(output, "muscles", s.output.muscles);
 
+  XMLElement* guards = add(doc, root, "guards");
+  setBool(guards, "enabled", s.guards.enabled);
+  set(guards, "below_ground", s.guards.below_ground);
+  set(guards, "max_penetration", s.guards.max_penetration);
+  set(guards, "disc_translation", s.guards.disc_translation);
+  set(guards, "disc_rotation", s.guards.disc_rotation);
+  set(guards, "max_rows", s.guards.max_rows);
+  set(guards, "min_feedback_delay", s.guards.min_feedback_delay);
+  set(guards, "wall_time", s.guards.wall_time);
+
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   return printer.CStr();

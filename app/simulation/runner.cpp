@@ -1,16 +1,16 @@
 #include "app/simulation/runner.h"
 
-#include <sys/stat.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
+#include "app/output/checked_file.h"
+#include "app/output/run_folder.h"
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
+#include "app/simulation/guards.h"
+#include "app/simulation/interrupt.h"
 #include "app/simulation/integrators.h"
 #include "app/simulation/key_results.h"
 #include "app/simulation/recorder.h"
@@ -27,18 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-void makeDirs(const std::string& dir) {
-  std::string path;
-  std::stringstream ss(dir);
-  std::string part;
-  if (!dir.empty() && dir[0] == '/') path = "/";
-  while (std::getline(ss, part, '/')) {
-    if (part.empty()) continue;
-    path += part + "/";
-    ::mkdir(path.c_str(), 0755);
-  }
 }
 
 double timeLimit(const Scenario& sc) {
@@ -96,7 +84,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   const Scenario& sc = M.scenario;
   RunResult res;
   const auto wall0 = Clock::now();
-  if (opt.write_files) makeDirs(opt.out_dir);
+  if (opt.write_files) claimRunFolder(opt.out_dir, summaryIdentity(sc));
 
   Recorder recorder(M);
   std::unique_ptr<TimeseriesWriter> writer;
@@ -122,6 +110,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   double holdStart = -1;
   bool heelArmed = false;
   KeyResults keys(M);
+  const PlausibilityGuards guards(M);
   Progress progress(opt.progress, tEnd);
 
   auto record = [&](const SimTK::State& s) {
@@ -142,11 +131,20 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     res.results = keys.summary(res.t_set);
     progress.done();
     if (writer) {
-      writer->writeSto(sc.name);
-      Json j = Json::object();
-      j["scenario"] = sc.name;
-      j["file"] = sc.file;
-      j["variant"] = toString(sc.discs.variant);
+      // A failed write ends the run as "output_error" (rows up to the failure are on disk).
+      std::string outputError = writer->error();
+      if (outputError.empty()) try {
+        writer->writeSto(sc.name);
+      } catch (const OutputError& e) {
+        outputError = e.what();
+      }
+      if (!outputError.empty()) {
+        res.ok = false;
+        if (res.end_reason != "output_error" && !res.message.empty()) outputError = res.message + "; then " + outputError;
+        res.message = outputError;
+        res.end_reason = "output_error";
+      }
+      Json j = summaryIdentity(sc);
       j["t_end_s"] = res.t_end;
       j["end_reason"] = res.end_reason;
       j["message"] = res.message;
@@ -157,7 +155,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
       j["dof"] = M.matter.getNumMobilities();
       j["total_mass_kg"] = M.total_mass;
       j["results"] = res.results;
-      std::ofstream(opt.out_dir + "/summary.json") << j.dump();
+      writeSummary(opt.out_dir, j);   // throws OutputError when even that fails
     }
     return res;
   };
@@ -200,6 +198,14 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     M.system.realize(s, SimTK::Stage::Velocity);
     recordFeedback(s);
     progress.update(t, stepsBefore + integ->getNumStepsTaken(), settling ? "settling" : "running ");
+    if (interruptRequested())
+      return finish(false, "interrupted", std::string("interrupted by ") + interruptSignalName() + " at t = " + std::to_string(t) + " s");
+    if (writer && writer->failed()) return finish(false, "output_error", writer->error());
+    if (const auto why = guards.check(s))
+      return finish(false, "implausible", "implausible state at t = " + std::to_string(t) + " s: " + *why);
+    if (guards.wallTimeExceeded(secondsSince(wall0)))
+      return finish(false, "wall_time_limit", "wall-time limit of " + std::to_string(sc.guards.wall_time) +
+                                                 " s reached at t = " + std::to_string(t) + " s (<guards wall_time>)");
 
     if (t >= tNextCheck - 1e-12) {
       tNextCheck += dtCheck;

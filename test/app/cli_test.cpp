@@ -83,8 +83,9 @@ TEST_CASE("cli: a missing scenario file gives exit code 2 and one message, for e
   const std::string missing = dir.file("no_such_scenario.xml");
   for (const std::string cmd : {"run", "info", "bench", "compare"}) {
     SECTION(cmd) {
-      const ProcessResult r = runSpinesim(cmd + " " + shellQuote(missing) + " --out " + shellQuote(dir.file("out")),
-                                          dir.path());
+      // --out only where the command takes it (info and bench write no files)
+      const std::string out = cmd == "run" || cmd == "compare" ? " --out " + shellQuote(dir.file("out")) : "";
+      const ProcessResult r = runSpinesim(cmd + " " + shellQuote(missing) + out, dir.path());
       requireOneInputError(r, missing, 0, "file: cannot open the file", "an existing, readable scenario XML file");
     }
   }
@@ -99,8 +100,8 @@ TEST_CASE("cli: bad scenario files give exit code 2 and one message naming file,
       writeFile(file, c.text);
       for (const std::string cmd : {"run", "info"}) {
         INFO("spinesim " << cmd << ", file:\n" << c.text);
-        const ProcessResult r = runSpinesim(cmd + " " + shellQuote(file) + " --out " + shellQuote(dir.file("out")),
-                                            dir.path());
+        const std::string out = cmd == "run" ? " --out " + shellQuote(dir.file("out")) : "";
+        const ProcessResult r = runSpinesim(cmd + " " + shellQuote(file) + out, dir.path());
         requireOneInputError(r, file, c.line, c.where, c.expected);
       }
     }

@@ -1,0 +1,51 @@
+// Files whose every write is checked: the output of a run must never claim more than is on disk
+// (docs/reliability.md). POSIX file descriptors instead of iostreams, because a stream hides the
+// system's error (errno) and splits a long row over several write() calls of its buffer size.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace spine {
+
+// An output file could not be written: the message names the file and the system's reason,
+// e.g. "cannot write results/x/timeseries.csv: No space left on device".
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file opened for writing (created or truncated). Every write, the close and the sync are
+// checked and throw OutputError.
+class CheckedFile {
+ public:
+  explicit CheckedFile(std::string path);
+  ~CheckedFile();   // closes without checking; call close() to know
+  CheckedFile(const CheckedFile&) = delete;
+  CheckedFile& operator=(const CheckedFile&) = delete;
+
+  const std::string& path() const { return m_path; }
+  // Writes all of `bytes` -- one write() call unless the system returns a short count (then the
+  // rest follows at once); interrupted calls (EINTR) are repeated.
+  void write(const std::string& bytes);
+  // Cuts the file back to `size` bytes (a row torn by a failed write is removed again).
+  void truncate(long long size) noexcept;
+  void sync();    // fsync: the data is on the device (before a rename makes the file visible)
+  void close();
+
+ private:
+  [[noreturn]] void fail(const char* verb, int err) const;
+  std::string m_path;
+  int m_fd = -1;
+};
+
+// Writes `content` to `path` through a temporary file in the same folder, synced and renamed over
+// `path`: a reader sees the old file or the complete new one, never a part. On failure the
+// temporary file is removed (which also frees the space it took on a full disk) and OutputError
+// is thrown.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+// "<what>: <strerror(err)>".
+std::string withSystemReason(const std::string& what, int err);
+
+}  // namespace spine
