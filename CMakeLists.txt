@@ -12,8 +12,9 @@ endif()
 # CMake's defaults for Release, RelWithDebInfo and MinSizeRel add it; they are replaced here, and
 # a -DNDEBUG given by hand is refused.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
-set(CMAKE_CXX_FLAGS_MINSIZEREL "-Os")
+foreach(config DEBUG RELWITHDEBINFO MINSIZEREL)
+  string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " " CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" SPINE_BUILD_TYPE_UPPER)
 foreach(flags CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${SPINE_BUILD_TYPE_UPPER})
   if("${${flags}}" MATCHES "NDEBUG")
@@ -24,6 +25,17 @@ foreach(flags CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_${SPINE_BUILD_TYPE_UPPER})
 endforeach()
 # Warnings on; Simbody's Xml.h uses std::iterator (deprecated in C++17), silence only that.
 add_compile_options(-Wall -Wextra -Wno-deprecated-declarations -Wno-unused-parameter)
+
+# Sanitizer build (scripts/ci_sanitizers.sh, build-asan/): AddressSanitizer and UndefinedBehavior-
+# Sanitizer on everything built here (Simbody itself comes uninstrumented from Debian); any UB
+# report ends the program, so a test cannot pass over one.
+option(SPINE_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(SPINE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets for the scenario reader and the CSV data loaders (test/fuzz/, clang only).
+option(SPINE_FUZZ "build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -74,4 +86,22 @@ if(VALIDATION_TEST_SOURCES)
   target_compile_definitions(spine_validation_tests PRIVATE SPINESIM_EXE="$<TARGET_FILE:spinesim>")
   add_dependencies(spine_validation_tests spinesim)
   catch_discover_tests(spine_validation_tests TEST_PREFIX "validation: " PROPERTIES LABELS validation)
+endif()
+
+if(SPINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SPINE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The code under test is compiled into each target with the fuzzer's coverage instrumentation.
+  add_executable(fuzz_scenario_reader test/fuzz/scenario_reader_fuzz.cpp
+    app/scenario/scenario_reader.cpp app/scenario/scenario.cpp app/scenario/scenario_writer.cpp)
+  target_link_libraries(fuzz_scenario_reader PRIVATE tinyxml2::tinyxml2)
+  add_executable(fuzz_data_tables test/fuzz/data_tables_fuzz.cpp
+    forces/csv_law.cpp forces/disc_law.cpp forces/ligament_law.cpp forces/muscle_law.cpp forces/activation_law.cpp
+    anthropometry/csv_table.cpp anthropometry/data_tables.cpp)
+  foreach(t fuzz_scenario_reader fuzz_data_tables)
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

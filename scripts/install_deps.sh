@@ -3,7 +3,10 @@
 set -euo pipefail
 # libopenblas0-serial: an optimised single-threaded BLAS/LAPACK for the CPodes Newton solves (the
 # reference BLAS made LU factorisation 30 % of the run time); it installs itself as the default.
-pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev catch2 libopenblas0-serial python3 python3-matplotlib python3-numpy)
+# clang + libclang-rt-14-dev: the sanitizer (ASan, UBSan) and libFuzzer runtimes of the CI jobs
+# scripts/ci_sanitizers.sh and scripts/ci_fuzz.sh (docs/reliability.md).
+pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev catch2 libopenblas0-serial python3 python3-matplotlib python3-numpy
+      clang libclang-rt-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

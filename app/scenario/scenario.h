@@ -77,7 +77,7 @@ struct GuardSettings {
   bool enabled = true;               // the state checks (the cost limits always apply)
   double below_ground = 0.05;        // m: a body frame origin this far below the ground plane
   double max_penetration = 0.02;     // m: contact depth (App. 8's heel impact reaches ~2 mm)
-  double disc_translation = 6e-3;    // m: any |r| component, twice Eq. 1's fitted range of ~3 mm
+  double disc_translation = 0.01;    // m: any |r| component, about a disc height (Eq. 1 fitted to ~3 mm)
   double disc_rotation = 20 * 3.14159265358979323846 / 180;   // rad: any |phi|, twice ~10 deg
   double max_rows = 1e5;             // rows of timeseries.csv up to the time stop
   double min_feedback_delay = 1e-3;  // s: a λ delay > 0 below this is refused (sampled at delay/4)

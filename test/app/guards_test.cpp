@@ -67,7 +67,7 @@ TEST_CASE("guards: <guards> is read in SI or with its unit suffix, and has safe 
   CHECK(d.guards.enabled);
   CHECK(d.guards.below_ground == 0.05);
   CHECK(d.guards.max_penetration == 0.02);
-  CHECK(d.guards.disc_translation == 6e-3);
+  CHECK(d.guards.disc_translation == 0.01);
   CHECK(d.guards.disc_rotation == Approx(20 * M_PI / 180));
   CHECK(d.guards.max_rows == 1e5);
   CHECK(d.guards.min_feedback_delay == 1e-3);
@@ -156,6 +156,23 @@ TEST_CASE("guards: a body falling through a soft floor ends 'implausible', namin
 // With the contact bound out of the way the body guard catches the fall: the first body whose
 // frame origin is 50 mm below the ground. Its fall from its height z0 at t = 0 (from the run's
 // own first row) takes sqrt(2 (z0 + 0.05 m) / g).
+// S3 exactly as it was found: the shipped flexion experiment with <contact k="1"/> "settled" at
+// 1.49 s and ended with time_limit at 3 s, the pelvis 23 m under the floor, exit 0.
+TEST_CASE("guards: flexion.xml with <contact k=\"1\"/> ends 'implausible' instead of a success", "[guards]") {
+  TempDir dir("spinesim_guards");
+  std::string xml = readFile(spine_test::dataDir() + "/scenarios/flexion.xml");
+  const std::string k = "<contact k=\"4e5\"";
+  REQUIRE(xml.find(k) != std::string::npos);
+  xml.replace(xml.find(k), k.size(), "<contact k=\"1\"");
+  const Run run = runIt(dir, xml);
+  INFO("stdout: " << run.r.out << "\nstderr: " << run.r.err);
+  REQUIRE(run.r.exited);
+  CHECK(run.r.exit_code == 1);
+  CHECK(run.summary.find("\"end_reason\": \"implausible\"") != std::string::npos);
+  CHECK(std::regex_search(message(run.summary), std::regex("contact [a-z_]+ penetrates the ground by")));
+  CHECK(run.r.out.find("time_limit") == std::string::npos);
+}
+
 TEST_CASE("guards: a body below the ground by more than the bound ends 'implausible', naming the body", "[guards]") {
   TempDir dir("spinesim_guards");
   const Run run = runIt(dir, rigid("1", "<guards max_penetration_mm=\"2000\"/>", 1.0));

@@ -1,0 +1,75 @@
+// libFuzzer target: the CSV data loaders (forces/*_law.h loaders on forces/csv_law.h,
+// anthropometry/data_tables.h on anthropometry/csv_table.h) on arbitrary file contents. The first
+// byte picks the loader, the rest is the file. A loader must either return or throw a
+// std::runtime_error / std::invalid_argument with a message; a crash or a sanitizer report is a
+// finding. Seeds: the shipped data files, each prefixed with its selector byte
+// (scripts/ci_fuzz.sh builds them). How to run: docs/reliability.md.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "anthropometry/data_tables.h"
+#include "forces/activation_law.h"
+#include "forces/disc_law.h"
+#include "forces/ligament_law.h"
+#include "forces/muscle_law.h"
+
+namespace {
+
+// The file each selector feeds (names as in data/; the anthropometry loaders take a folder).
+const char* const kFiles[] = {
+    "model/disc_laws.csv",          "model/ligament_types.csv",          "model/muscle_parameters.csv",
+    "model/muscle_parameters.csv",  "anthropometry/table1_vertebrae.csv", "anthropometry/vertebral_bodies.csv",
+    "anthropometry/deleva1996_segments.csv", "anthropometry/body_parameters.csv",
+};
+constexpr int kLoaders = sizeof kFiles / sizeof kFiles[0];
+
+const std::string& scratch() {
+  static const std::string dir = [] {
+    const std::string d = (std::filesystem::temp_directory_path() / ("spinesim_fuzz_" + std::to_string(::getpid()))).string();
+    std::filesystem::create_directories(d + "/model");
+    std::filesystem::create_directories(d + "/anthropometry");
+    return d;
+  }();
+  return dir;
+}
+
+void load(int which, const std::string& dir, const std::string& file) {
+  using namespace spine;
+  switch (which) {
+    case 0: law::loadDiscLaws(file, "nl"); law::loadDiscLaws(file, "GM"); break;
+    case 1: law::loadLigamentTypes(file); break;
+    case 2: law::loadMuscleParameters(file, "A"); break;
+    case 3: law::loadHatzeParameters(file); break;
+    case 4: anthro::loadTable1(dir); break;
+    case 5: anthro::loadVertebralBodies(dir, anthro::Sex::Female); break;
+    case 6: anthro::loadDeLeva(dir, anthro::Sex::Male); break;
+    case 7: anthro::BodyParameters::load(dir); break;
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1) return 0;
+  const int which = data[0] % kLoaders;
+  const std::string& dir = scratch();
+  const std::string file = dir + "/" + kFiles[which];
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));
+  }
+  try {
+    load(which, dir, file);
+  } catch (const std::runtime_error&) {
+  } catch (const std::invalid_argument&) {
+    // a refusal with a message; anything else (out_of_range from .at(), bad_alloc, a crash) is a finding
+  }
+  return 0;
+}
