@@ -1,6 +1,9 @@
 #include "app/simulation/diagnosis.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "app/simulation/recorder.h"
@@ -101,6 +104,64 @@ std::string diagnose(const Model& M, const SimTK::State& s) {
   } catch (const std::exception& e) {
     return std::string("the state could not be evaluated (") + firstLine(e.what()) + ")";
   }
+}
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SPINE_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define SPINE_SANITIZED 1
+#endif
+
+namespace {
+// One unlinked scratch file per process for the captured text.
+int captureFile() {
+#ifdef SPINE_SANITIZED
+  return -1;
+#else
+  static const int fd = [] {
+    std::FILE* f = std::tmpfile();
+    return f ? ::fileno(f) : -1;
+  }();
+  return fd;
+#endif
+}
+}  // namespace
+
+StderrCapture::StderrCapture(std::string* into) : m_into(into) {
+  const int fd = captureFile();
+  if (fd < 0) return;
+  std::fflush(stderr);
+  m_saved = ::dup(2);
+  if (m_saved >= 0 && ::dup2(fd, 2) < 0) {
+    ::close(m_saved);
+    m_saved = -1;
+  }
+}
+
+StderrCapture::~StderrCapture() {
+  if (m_saved < 0) return;
+  std::fflush(stderr);
+  ::dup2(m_saved, 2);
+  ::close(m_saved);
+  const int fd = captureFile();
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  if (size > 0) {
+    std::string text(size_t(size), '\0');
+    if (::pread(fd, text.data(), text.size(), 0) == ssize_t(size)) *m_into += text;
+    (void)!::ftruncate(fd, 0);
+  }
+  ::lseek(fd, 0, SEEK_SET);
+}
+
+std::string librarySaid(const std::string& captured) {
+  std::string t = oneLine(captured);
+  for (const std::string tag : {"[CPODES ERROR]", "[CPODES WARNING]"})
+    for (size_t p; (p = t.find(tag)) != std::string::npos;) t.erase(p, tag.size());
+  t = oneLine(t);
+  return t.empty() ? "" : " (the integrator said: " + t + ")";
 }
 
 }  // namespace spine

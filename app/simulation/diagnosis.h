@@ -17,4 +17,24 @@ std::string firstLine(const std::string& text);
 // dropped, the remaining lines joined with single spaces.
 std::string oneLine(const std::string& text);
 
+// What C code prints to file descriptor 2 while this object lives (CPodes writes "[CPODES ERROR]
+// ..." lines there itself) is captured, so that a failure message carries it on one line instead
+// of raw lines ahead of it; at destruction fd 2 is restored and the text stored in `*into`. The
+// caller passes text of a successful call on to stderr. Off in sanitizer builds, whose reports
+// must reach the real stderr even when the process dies inside the call.
+class StderrCapture {
+ public:
+  explicit StderrCapture(std::string* into);
+  ~StderrCapture();
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+ private:
+  std::string* m_into;
+  int m_saved = -1;
+};
+
+// " (the integrator said: ...)" from captured library text, or "" when there is none.
+std::string librarySaid(const std::string& captured);
+
 }  // namespace spine

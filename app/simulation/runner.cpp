@@ -179,19 +179,22 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   double tNextCheck = dtCheck;
   while (true) {
     const double tTarget = std::min({tNextOut, tNextCheck, tEnd});
+    std::string libraryText;   // what CPodes prints itself goes into the message, not raw to stderr
     try {
+      const StderrCapture capture(&libraryText);
       ts.stepTo(tTarget);
     } catch (const std::exception& e) {
       const SimTK::State& s = integ->getState();
       return finish(false, "error", "integrator failed at t = " + std::to_string(s.getTime()) + " s: " + cause(s) +
-                                        " (" + oneLine(e.what()) + ")");
+                                        " (" + oneLine(e.what()) + ")" + librarySaid(libraryText));
     }
     const SimTK::State& s = integ->getState();
     const double t = s.getTime();
     if (integ->isSimulationOver() && t < tTarget - 1e-12)
       return finish(false, "error", "integrator stopped at t = " + std::to_string(t) + " s: " +
                                         integ->getTerminationReasonString(integ->getTerminationReason()) + "; " +
-                                        cause(s));
+                                        cause(s) + librarySaid(libraryText));
+    if (!libraryText.empty()) std::fputs(libraryText.c_str(), stderr);   // warnings of a good step
     if (!stateIsFinite(s))
       return finish(false, "error", "non-finite state at t = " + std::to_string(t) + " s: " + cause(s));
     lastGood = s;

@@ -9,6 +9,7 @@
 // end_reason "error" (docs/output.md).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
@@ -191,4 +192,28 @@ TEST_CASE("cli: a diverging run exits with 1, names the time and the element, an
   CHECK(time.back() > tFail - 1e-3 - 1e-9);
   CHECK(spine_test::readFile(out + "/timeseries.sto").find("nRows=" + std::to_string(t.rows.size())) !=
         std::string::npos);
+}
+
+// CPodes prints its own "[CPODES ERROR] ..." lines to stderr when it gives up; they used to come
+// raw ahead of spinesim's message. Now they are part of that one message. The shipped impact with
+// k = 1e300 N/m fails at touch-down: the 8 mm fall takes sqrt(2 * 0.008 m / g) = 40.4 ms.
+TEST_CASE("cli: an implicit integrator's own failure text is folded into the one message", "[cli]") {
+  TempDir dir("spinesim_cli");
+  std::string xml = spine_test::readFile(spine_test::dataDir() + "/scenarios/impact.xml");
+  const std::string k = "<contact k=\"4e5\"";
+  REQUIRE(xml.find(k) != std::string::npos);
+  xml.replace(xml.find(k), k.size(), "<contact k=\"1e300\"");
+  writeFile(dir.file("k.xml"), xml);
+  const ProcessResult r =
+      runSpinesim("run " + shellQuote(dir.file("k.xml")) + " --quiet --out " + shellQuote(dir.file("out")), dir.path());
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.exited);
+  CHECK(r.exit_code == 1);
+  const std::vector<std::string> err = lines(r.err);
+  REQUIRE(err.size() == 1);
+  CHECK(err[0].find("[CPODES") == std::string::npos);
+  std::smatch m;
+  REQUIRE(std::regex_search(err[0], m, std::regex("^spinesim: integrator failed at t = ([0-9.]+) s: ")));
+  CHECK(std::stod(m[1]) == Approx(std::sqrt(2 * 0.008 / 9.80665)).margin(1e-3));
+  CHECK(err[0].find("(the integrator said: ") != std::string::npos);
 }
