@@ -40,6 +40,12 @@ Scenario loadScenario(const Options& o) {
     auto v = discVariantFromString(o.variant);
     if (!v) throw std::invalid_argument("--variant '" + o.variant + "': expected nonlinear, linear-GM, linear-H or linear-M");
     sc.discs.variant = *v;
+    if (!sc.discs.per_level.empty()) {   // said, not silently dropped
+      std::string levels;
+      for (const auto& [level, lv] : sc.discs.per_level) levels += (levels.empty() ? "" : ", ") + level + " " + toString(lv);
+      std::fprintf(stderr, "spinesim: note: --variant %s replaces the scenario's per-level disc variants (%s)\n",
+                   o.variant.c_str(), levels.c_str());
+    }
     sc.discs.per_level.clear();
   }
   if (o.stop_time > 0) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -115,18 +116,22 @@ std::string diagnose(const Model& M, const SimTK::State& s) {
 #define SPINE_SANITIZED 1
 #endif
 
+#ifdef SPINE_SANITIZED
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 namespace {
 // One unlinked scratch file per process for the captured text.
 int captureFile() {
-#ifdef SPINE_SANITIZED
-  return -1;
-#else
   static const int fd = [] {
+#ifdef SPINE_SANITIZED
+    // sanitizer reports keep going to the real stderr, also from inside a captured call
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(std::intptr_t(::dup(2))));
+#endif
     std::FILE* f = std::tmpfile();
     return f ? ::fileno(f) : -1;
   }();
   return fd;
-#endif
 }
 }  // namespace
 

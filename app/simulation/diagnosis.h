@@ -20,8 +20,9 @@ std::string oneLine(const std::string& text);
 // What C code prints to file descriptor 2 while this object lives (CPodes writes "[CPODES ERROR]
 // ..." lines there itself) is captured, so that a failure message carries it on one line instead
 // of raw lines ahead of it; at destruction fd 2 is restored and the text stored in `*into`. The
-// caller passes text of a successful call on to stderr. Off in sanitizer builds, whose reports
-// must reach the real stderr even when the process dies inside the call.
+// caller passes text of a successful call on to stderr. In sanitizer builds the sanitizers'
+// reports are sent to a copy of the real stderr, so they are seen even when the process dies
+// inside the call.
 class StderrCapture {
  public:
   explicit StderrCapture(std::string* into);

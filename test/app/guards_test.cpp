@@ -10,6 +10,7 @@
 
 #include "app/scenario/scenario_error.h"
 #include "app/scenario/scenario_reader.h"
+#include "app/scenario/scenario_writer.h"
 #include "test/support/child.h"
 #include "test/support/process.h"
 
@@ -86,6 +87,23 @@ TEST_CASE("guards: <guards> is read in SI or with its unit suffix, and has safe 
   CHECK(s.guards.max_rows == 5000);
   CHECK(s.guards.min_feedback_delay == 0.002);
   CHECK(s.guards.wall_time == 60);
+}
+
+TEST_CASE("guards: formatScenario writes <guards> so that it reads back the same", "[guards]") {
+  const spine::Scenario a = spine::parseScenario(
+      "<scenario name=\"g\"><stop time=\"1\"/><guards enabled=\"false\" below_ground_mm=\"31\" "
+      "max_penetration_mm=\"7\" disc_translation_mm=\"4.5\" disc_rotation_deg=\"12\" max_rows=\"7777\" "
+      "min_feedback_delay=\"0.003\" wall_time=\"9\"/></scenario>",
+      "g.xml");
+  const spine::Scenario b = spine::parseScenario(spine::formatScenario(a), "written.xml");
+  CHECK(b.guards.enabled == a.guards.enabled);
+  CHECK(b.guards.below_ground == a.guards.below_ground);
+  CHECK(b.guards.max_penetration == a.guards.max_penetration);
+  CHECK(b.guards.disc_translation == a.guards.disc_translation);
+  CHECK(b.guards.disc_rotation == a.guards.disc_rotation);
+  CHECK(b.guards.max_rows == a.guards.max_rows);
+  CHECK(b.guards.min_feedback_delay == a.guards.min_feedback_delay);
+  CHECK(b.guards.wall_time == a.guards.wall_time);
 }
 
 TEST_CASE("guards: runaway cost is refused when the scenario is read, naming the line", "[guards]") {

@@ -181,3 +181,18 @@ TEST_CASE("output: SIGINT and SIGTERM end a run with a summary, the .sto and who
     }
   }
 }
+
+TEST_CASE("output: an --out that cannot be a folder is refused with the system's reason, before the run", "[output]") {
+  TempDir dir("spinesim_out");
+  const std::string sc = dir.file("rigid.xml");
+  writeFile(sc, rigidScenario(0.01, 1e-3));
+  writeFile(dir.file("plain_file"), "not a folder\n");
+  const ProcessResult r = spine_test::runSpinesim("run " + spine_test::shellQuote(sc) + " --out " +
+                                                      spine_test::shellQuote(dir.file("plain_file") + "/out"),
+                                                  dir.path());
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exited);
+  CHECK(r.exit_code == 2);
+  REQUIRE(lines(r.err).size() == 1);
+  CHECK(lines(r.err)[0] == "spinesim: cannot create folder " + dir.file("plain_file") + "/out: Not a directory");
+}
