@@ -29,6 +29,10 @@ t0=$SECONDS
 echo "unit tests under the sanitizers: $((SECONDS - t0)) s"
 
 section "sanitizers: one run of each shipped scenario to t = $SCENARIO_TIME s"
+# Full malloc stacks, so that the CPodeInit suppression can match (test/sanitizers/lsan.supp);
+# the print lists what was suppressed.
+export ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0"
+export LSAN_OPTIONS="$LSAN_OPTIONS:print_suppressions=1"
 for f in data/scenarios/*.xml; do
   name=$(basename "$f" .xml)
   t0=$SECONDS

@@ -165,7 +165,7 @@ TEST_CASE("output: SIGINT and SIGTERM end a run with a summary, the .sto and who
       const std::string sc = dir.file("rigid.xml"), out = dir.file("out");
       writeFile(sc, rigidScenario(500, 0.01));   // 500 s: runs until it is stopped
       Child c({"run", sc, "--out", out, "--quiet"}, dir.path());
-      REQUIRE(spine_test::waitForLines(out + "/timeseries.csv", 10, 60));
+      REQUIRE(spine_test::waitForLines(out + "/timeseries.csv", 11, 60));   // the header and 10 rows
       c.signal(sig);
       const ProcessResult r = c.wait(60);
       INFO("stdout: " << r.out << "\nstderr: " << r.err);
@@ -195,4 +195,26 @@ TEST_CASE("output: an --out that cannot be a folder is refused with the system's
   CHECK(r.exit_code == 2);
   REQUIRE(lines(r.err).size() == 1);
   CHECK(lines(r.err)[0] == "spinesim: cannot create folder " + dir.file("plain_file") + "/out: Not a directory");
+}
+
+// compare passes a SIGTERM on to its runs: each ends "interrupted" with its summary, the runs not
+// yet started are not started, and no report is written.
+TEST_CASE("output: SIGTERM to compare ends its runs with their summaries and no report", "[output][signal]") {
+  TempDir dir("spinesim_out");
+  const std::string sc = dir.file("rigid.xml"), out = dir.file("cmp");
+  writeFile(sc, rigidScenario(500, 0.01));
+  Child c({"compare", sc, "--out", out, "--jobs", "2"}, dir.path());
+  REQUIRE(spine_test::waitForLines(out + "/nonlinear/timeseries.csv", 5, 60));
+  REQUIRE(spine_test::waitForLines(out + "/linear-GM/timeseries.csv", 5, 60));
+  c.signal(SIGTERM);
+  const ProcessResult r = c.wait(60);
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.exited);
+  CHECK(r.exit_code == 128 + SIGTERM);
+  for (const std::string v : {"nonlinear", "linear-GM"}) {
+    INFO(v);
+    CHECK(endReason(readFile(out + "/" + v + "/summary.json")) == "interrupted");
+  }
+  CHECK(!exists(out + "/linear-H/summary.json"));
+  CHECK(!exists(out + "/report"));
 }
