@@ -1,4 +1,5 @@
 #include "app/simulation/cvode_stepper.h"
+#include "app/simulation/interrupt.h"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -110,6 +111,9 @@ struct CvodeStepper::Impl {
   }
 
   static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void* self) {
+    // < 0: unrecoverable -- a SIGINT/SIGTERM ends the step at once (the runner reports it), even
+    // inside a step that would not finish for a long time.
+    if (interruptRequested()) return -1;
     // > 0: recoverable, CVODE retries with a smaller step.
     return static_cast<Impl*>(self)->derivative(t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot)) ? 0 : 1;
   }
@@ -162,7 +166,13 @@ struct CvodeStepper::Impl {
     check(CVodeSetUserData(mem, this), "CVodeSetUserData");
     check(CVodeSetErrHandlerFn(mem, onError, this), "CVodeSetErrHandlerFn");
     check(CVodeSStolerances(mem, accuracy, accuracy), "CVodeSStolerances");
-    check(CVodeSetMaxNumSteps(mem, 100000000), "CVodeSetMaxNumSteps");
+    // Steps per stepTo call (one output or check interval, 0.1-1 ms): the shipped runs take at most
+    // a few dozen; a model that needs more has gone stiff beyond use (e.g. contact k = 1e300), and
+    // CVODE then ends with CV_TOO_MUCH_WORK instead of stepping on for ever.
+    check(CVodeSetMaxNumSteps(mem, 20000), "CVodeSetMaxNumSteps");
+    // ... and no step below 1e-12 s (the shipped runs' smallest are ~1e-6 s): a model that stiff
+    // fails with CV_ERR_FAILURE / CV_CONV_FAILURE within a few Jacobians.
+    check(CVodeSetMinStep(mem, 1e-12), "CVodeSetMinStep");
     if (maxStep > 0) check(CVodeSetMaxStep(mem, maxStep), "CVodeSetMaxStep");
 
     A = SUNMatNewEmpty(ctx);

@@ -196,6 +196,9 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
       integ->stepTo(tTarget);
     } catch (const std::exception& e) {
       const SimTK::State& s = integ->getState();
+      if (interruptRequested())   // the integrator was stopped by the signal (app/simulation/interrupt.h)
+        return finish(false, "interrupted", std::string("interrupted by ") + interruptSignalName() + " at t = " +
+                                                std::to_string(s.getTime()) + " s");
       return finish(false, "error", "integrator failed at t = " + std::to_string(s.getTime()) + " s: " + cause(s) +
                                         " (" + oneLine(e.what()) + ")" + librarySaid(libraryText));
     }

@@ -203,6 +203,9 @@ TEST_CASE("cli: an implicit integrator's own failure text is folded into the one
   const std::string k = "<contact k=\"4e5\"";
   REQUIRE(xml.find(k) != std::string::npos);
   xml.replace(xml.find(k), k.size(), "<contact k=\"1e300\"");
+  const std::string integ = "<integrator type=\"cvode\"";   // CPodes is the integrator that talks
+  REQUIRE(xml.find(integ) != std::string::npos);
+  xml.replace(xml.find(integ), integ.size(), "<integrator type=\"cpodes\"");
   writeFile(dir.file("k.xml"), xml);
   const ProcessResult r =
       runSpinesim("run " + shellQuote(dir.file("k.xml")) + " --quiet --out " + shellQuote(dir.file("out")), dir.path());
@@ -216,4 +219,26 @@ TEST_CASE("cli: an implicit integrator's own failure text is folded into the one
   REQUIRE(std::regex_search(err[0], m, std::regex("^spinesim: integrator failed at t = ([0-9.]+) s: ")));
   CHECK(std::stod(m[1]) == Approx(std::sqrt(2 * 0.008 / 9.80665)).margin(1e-3));
   CHECK(err[0].find("(the integrator said: ") != std::string::npos);
+}
+
+// The cvode integrator on the same hopeless contact (k = 1e300 N/m) must fail at touch-down too,
+// not step on with ever smaller steps (app/simulation/cvode_stepper.cpp: at most 20000 steps per
+// interval, no step below 1e-12 s); the touch-down is at sqrt(2 * 0.008 m / g) = 40.4 ms.
+TEST_CASE("cli: the cvode integrator fails at touch-down on an absurdly stiff contact", "[cli]") {
+  TempDir dir("spinesim_cli");
+  std::string xml = spine_test::readFile(spine_test::dataDir() + "/scenarios/impact.xml");
+  const std::string k = "<contact k=\"4e5\"";
+  REQUIRE(xml.find(k) != std::string::npos);
+  REQUIRE(xml.find("<integrator type=\"cvode\"") != std::string::npos);
+  xml.replace(xml.find(k), k.size(), "<contact k=\"1e300\"");
+  writeFile(dir.file("k.xml"), xml);
+  const ProcessResult r =
+      runSpinesim("run " + shellQuote(dir.file("k.xml")) + " --quiet --out " + shellQuote(dir.file("out")), dir.path());
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.exited);
+  CHECK(r.exit_code == 1);
+  std::smatch m;
+  REQUIRE(std::regex_search(r.err, m, std::regex("spinesim: integrator failed at t = ([0-9.]+) s: ")));
+  CHECK(std::stod(m[1]) == Approx(std::sqrt(2 * 0.008 / 9.80665)).margin(1e-3));
+  CHECK(r.err.find("CVODE") != std::string::npos);
 }

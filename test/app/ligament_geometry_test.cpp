@@ -553,3 +553,46 @@ TEST_CASE("run: timeseries.csv carries lig_* and ligsum_* columns (a 2 ms run)",
   }
   fs::remove_all(out);
 }
+
+TEST_CASE("ligament lines: lengths=\"paper\" slides each line to Table 5's length, keeping its line of action",
+          "[ligament][geometry]") {
+  // <ligaments lengths="paper"> (app/model/data_station.h setReferenceLength): both ends moved
+  // along the line, symmetrically about its midpoint. Checked against the default geometry built
+  // from the same data: the upright length is Table 5's l0 (1 + eps) for every line across two
+  // bodies, the midpoint and the unit direction are those of the transplanted line, so the
+  // moment of a unit tension about any point (here the L4/5 disc centre) is unchanged.
+  std::string xml = kScenarioXml;
+  const std::string from = "<ligaments enabled=\"true\"/>";
+  xml.replace(xml.find(from), from.size(), "<ligaments enabled=\"true\" lengths=\"paper\"/>");
+  const spine::Scenario scPaper = spine::parseScenario(xml, "ligament_geometry_paper.xml");
+  auto paper = spine::buildModel(scPaper, kDataDir);
+  auto geom = buildReference();
+  SimTK::State sP = paper->makeInitialState(), sG = geom->makeInitialState();
+  const std::vector<LineRow> rowsP = upright(*paper, sP);
+  const SimTK::Vec3 disc = SimTK::Vec3(geom->anthropometry.disc("L4L5").origin_G[0], 0,
+                                       geom->anthropometry.disc("L4L5").origin_G[2]);
+  int moved = 0;
+  for (int i = 0; i < geom->ligaments->size(); ++i) {
+    const spine::LigamentElement& eG = geom->ligaments->element(i);
+    const spine::LigamentElement& eP = paper->ligaments->element(i);
+    INFO(eG.name);
+    REQUIRE(eP.name == eG.name);
+    auto ends = [](const spine::Model& M, const SimTK::State& s, const spine::LigamentElement& e) {
+      return std::make_pair(M.matter.getMobilizedBody(e.caudal.body).findStationLocationInGround(s, e.caudal.station),
+                            M.matter.getMobilizedBody(e.cranial.body).findStationLocationInGround(s, e.cranial.station));
+    };
+    const auto [aG, bG] = ends(*geom, sG, eG);
+    const auto [aP, bP] = ends(*paper, sP, eP);
+    if (eG.caudal.body == eG.cranial.body) {   // sacral SSL lines inside the pelvis: untouched
+      CHECK((aP - aG).norm() < 1e-15);
+      continue;
+    }
+    ++moved;
+    CHECK(rowsP[size_t(i)].length == Approx(rowsP[size_t(i)].target).epsilon(1e-9));
+    CHECK((0.5 * (aP + bP) - 0.5 * (aG + bG)).norm() < 1e-12);
+    const SimTK::Vec3 eGdir = (bG - aG) / (bG - aG).norm(), ePdir = (bP - aP) / (bP - aP).norm();
+    CHECK((ePdir - eGdir).norm() < 1e-12);
+    CHECK(((aP - disc) % ePdir - (aG - disc) % eGdir).norm() < 1e-12);   // moment of a unit tension
+  }
+  CHECK(moved == 55);   // 58 lines less the three sacral SSL lines
+}
