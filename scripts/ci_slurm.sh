@@ -2,8 +2,8 @@
 # Integration test of `spinesim study slurm` (issue 15): starts a one-node Slurm on this machine
 # (scripts/slurm_localhost.sh, loopback only), runs the 4-case study test/app/study/four_cases.xml
 # once locally on 2 processes and once through sbatch (a job array and the dependent gather job),
-# and requires both results.csv to be identical but for the wall_s column (the only one that
-# depends on the machine's load), every case "ok" and weight_N = m * 9.80665 m/s^2; then resubmits
+# and requires both results.csv to be byte-identical (the wall times are in timing.csv beside
+# it), every case "ok" and weight_N = m * 9.80665 m/s^2; then resubmits
 # with one case's status removed and requires that only that case runs again.
 # Needs root (the Slurm daemons run as root here), as CI has. Run after scripts/test.sh (it uses
 # build/spinesim, and builds it if missing).
@@ -44,11 +44,12 @@ t2=$(date +%s)
 [ -s "$work/slurm_run/results.csv" ] || fail "no results.csv from the Slurm jobs after 300 s (see $work/slurm/slurmctld.log)"
 echo "local run $((t1 - t0)) s, Slurm run $((t2 - t1)) s"
 
-python3 - "$work/local/results.csv" "$work/slurm_run/results.csv" <<'PY' || fail "results.csv differ"
+cmp "$work/local/results.csv" "$work/slurm_run/results.csv" || fail "results.csv differ (local vs Slurm)"
+python3 - "$work/local/results.csv" "$work/slurm_run/results.csv" <<'PY' || fail "results.csv wrong"
 import csv, sys
 def rows(path):
     with open(path, newline="") as f:
-        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
+        return list(csv.DictReader(f))
 local, slurm = rows(sys.argv[1]), rows(sys.argv[2])
 assert len(local) == 4, f"{len(local)} rows locally, expected 4"
 assert local == slurm, f"local {local}\nslurm {slurm}"
@@ -56,7 +57,7 @@ for r in local:
     assert r["status"] == "ok", r
     weight = float(r["mass"]) * 9.80665
     assert abs(float(r["weight_N"]) - weight) < 1e-6 * weight, (r["weight_N"], weight)
-print("results.csv: local and Slurm identical (but wall_s), 4 cases ok, weight_N = m g")
+print("results.csv: local and Slurm byte-identical, 4 cases ok, weight_N = m g")
 PY
 # Resume on Slurm: with one case's status removed, a second submission runs that case only.
 before=$(stat -c %Y.%y "$work/slurm_run/cases/0000/summary.json")
@@ -66,10 +67,6 @@ wait_for_gather "$(echo "$submitted" | sed -n 's/^submitted: case array and gath
 grep -q "already finished" "$work/slurm_run/slurm/case-0.out" || fail "case 0 was not skipped on resubmission"
 grep -q "case 0002 ok" "$work/slurm_run/slurm/case-2.out" || fail "case 2 did not run again"
 [ "$(stat -c %Y.%y "$work/slurm_run/cases/0000/summary.json")" = "$before" ] || fail "case 0 was recomputed"
-python3 - "$work/local/results.csv" "$work/slurm_run/results.csv" <<'PY' || fail "results.csv differ after the resubmission"
-import csv, sys
-rows = [[{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(open(p, newline=""))] for p in sys.argv[1:]]
-assert rows[0] == rows[1], rows
-print("resubmitted: finished cases skipped, the removed one rerun, results.csv identical again")
-PY
+cmp "$work/local/results.csv" "$work/slurm_run/results.csv" || fail "results.csv differ after the resubmission"
+echo "resubmitted: finished cases skipped, the removed one rerun, results.csv byte-identical again"
 echo "ci_slurm: 1 passed, 0 failed"

@@ -19,7 +19,8 @@ GatherCounts writeResultsTable(const Study& s, const Expansion& x, const std::st
   std::string csv = "case,block,changed";
   for (const Parameter& p : s.parameters) csv += "," + csvField(p.name);
   for (const Output& o : s.outputs) csv += "," + csvField(o.name);
-  csv += ",status,wall_s,message\n";
+  csv += ",status,message\n";
+  std::string timing = "case,status,wall_s\n";
   for (const Case& c : x.cases) {
     const std::string dir = caseFolder(out, x, c.index);
     CaseStatus st = readCaseStatus(dir);
@@ -46,13 +47,15 @@ GatherCounts writeResultsTable(const Study& s, const Expansion& x, const std::st
     }
     char wall[32] = "";
     if (st.status != "pending") std::snprintf(wall, sizeof wall, "%.3f", st.wall_s);
-    row += "," + st.status + "," + wall + "," + csvField(message) + "\n";
+    row += "," + st.status + "," + csvField(message) + "\n";
     csv += row;
+    timing += caseFolderName(c.index, int(x.cases.size())) + "," + st.status + "," + wall + "\n";
     if (st.status == "ok") ++counts.ok;
     else if (st.status == "failed") ++counts.failed;
     else ++counts.pending;
   }
   writeFileAtomically(out + "/results.csv", csv);
+  writeFileAtomically(out + "/timing.csv", timing);
   return counts;
 }
 

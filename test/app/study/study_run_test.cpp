@@ -86,7 +86,7 @@ TEST_CASE("study run: a 4-case grid on 2 processes gives one row per case, m g f
     CHECK(rows[i].at("status") == "ok");
     CHECK(rows[i].at("end") == "time_limit");
     CHECK(std::stod(rows[i].at("weight_N")) == Approx(std::stod(masses[i]) * 9.80665).epsilon(1e-6));
-    CHECK(std::stod(rows[i].at("wall_s")) > 0);
+    CHECK(rows[i].count("wall_s") == 0);   // results.csv holds nothing that depends on the run's speed
     // the case's scenario carries the values, and the run read it
     const std::string xml = readFile(out + "/cases/000" + std::to_string(i) + "/scenario.xml");
     CHECK(xml.find(std::string("mass=\"") + masses[i] + "\"") != std::string::npos);
