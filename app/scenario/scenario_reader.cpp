@@ -8,6 +8,8 @@
 // settling, stimulation targets vs the enabled muscle families) run when both are known.
 #include "app/scenario/scenario_reader.h"
 
+#include "app/scenario/name_suggestion.h"
+
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -101,38 +103,10 @@ std::string shown(const std::string& s) {
   return inQuotes(t);
 }
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// " (did you mean "x"?)" when exactly one allowed name is closest to `got` and close enough
-// (case-insensitively equal, or at most a third of its letters edited), otherwise "".
+// " (did you mean "x"?)" when one allowed name is close to `got` (app/scenario/name_suggestion.h).
 std::string didYouMean(const std::string& got, const Names& allowed) {
-  std::string best;
-  std::size_t bestDistance = std::max<std::size_t>(1, got.size() / 3) + 1;
-  bool tie = false;
-  for (const auto& name : allowed) {
-    const std::size_t d = editDistance(lower(got), lower(name));
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = name;
-      tie = false;
-    } else if (d == bestDistance && !best.empty()) {
-      tie = true;
-    }
-  }
-  return best.empty() || tie ? "" : " (did you mean " + inQuotes(best) + "?)";
+  const std::string best = closestName(got, allowed);
+  return best.empty() ? "" : " (did you mean " + inQuotes(best) + "?)";
 }
 
 bool isToken(const std::string& s, bool allowDash) {

@@ -2,6 +2,7 @@
 // children are checked against the lists below, so a typo never passes silently.
 #include "app/study/study_reader.h"
 
+#include "app/scenario/name_suggestion.h"
 #include "app/study/design.h"
 
 #include <tinyxml2.h>
@@ -37,36 +38,9 @@ std::string join(const Names& n) {
   return s;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
+// " (did you mean "x"?)" when one allowed name is close to `got` (app/scenario/name_suggestion.h).
 std::string didYouMean(const std::string& got, const Names& allowed) {
-  std::string best;
-  std::size_t bestDistance = std::max<std::size_t>(1, got.size() / 3) + 1;
-  for (const auto& name : allowed) {
-    const std::size_t d = editDistance(lower(got), lower(name));
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = name;
-    }
-  }
+  const std::string best = closestName(got, allowed);
   return best.empty() ? "" : " (did you mean \"" + best + "\"?)";
 }
 
