@@ -38,6 +38,11 @@ add_library(spine_app STATIC ${APP_SOURCES})
 target_include_directories(spine_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spine_app PUBLIC
   SPINE_DATA_DIR="${SPINE_DATA_DIR}" SPINE_SCRIPTS_DIR="${SPINE_SCRIPTS_DIR}")
+# The program version in run.json: the project version and `git describe` at configure time.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE SPINE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set_property(SOURCE app/output/run_info.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SPINE_VERSION="${PROJECT_VERSION}" SPINE_GIT_DESCRIBE="${SPINE_GIT_DESCRIBE}")
 target_link_libraries(spine_app PUBLIC spine_forces spine_anthropometry tinyxml2::tinyxml2 ${Simbody_LIBRARIES})
 
 add_executable(spinesim app/main.cpp)

@@ -57,6 +57,7 @@ int runCommand(const Options& o) {
   auto model = buildModel(sc, dataDir(o));
   RunOptions ro;
   ro.out_dir = defaultOut(sc, o);
+  ro.data_dir = dataDir(o);
   ro.progress = !o.quiet && isatty(2);
   const RunResult r = runScenario(*model, ro);
   printRunLine(sc, r, ro.out_dir);

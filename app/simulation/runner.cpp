@@ -9,6 +9,8 @@
 #include <memory>
 #include <sstream>
 
+#include "app/output/pose_writer.h"
+#include "app/output/run_info.h"
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
 #include "app/simulation/integrators.h"
@@ -101,6 +103,11 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   Recorder recorder(M);
   std::unique_ptr<TimeseriesWriter> writer;
   if (opt.write_files) writer = std::make_unique<TimeseriesWriter>(opt.out_dir, recorder.columns());
+  std::unique_ptr<PoseWriter> poses;   // geometry.json + poses.csv for the 3-D viewer
+  if (opt.write_files) {
+    writeRunInfo(opt.out_dir, sc, opt.data_dir);   // scenario.xml + run.json: the folder reproduces itself
+    poses = std::make_unique<PoseWriter>(opt.out_dir, M);
+  }
   const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity;
 
   SimTK::State s0 = M.makeInitialState();
@@ -127,6 +134,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   auto record = [&](const SimTK::State& s) {
     M.system.realize(s, rowStage);
     if (writer) writer->writeRow(recorder.row(s));
+    if (poses) poses->writeRow(s);
     keys.sample(s);
   };
 
@@ -142,7 +150,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     res.results = keys.summary(res.t_set);
     progress.done();
     if (writer) {
-      writer->writeSto(sc.name);
+      if (sc.output.sto) writer->writeSto(sc.name);
+      else std::remove((opt.out_dir + "/timeseries.sto").c_str());   // not one of an earlier run
       Json j = Json::object();
       j["scenario"] = sc.name;
       j["file"] = sc.file;

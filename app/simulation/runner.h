@@ -17,6 +17,7 @@ struct RunOptions {
   std::string out_dir;          // where the files go (created if missing)
   bool progress = true;         // a progress line on stderr for runs longer than a few seconds
   bool write_files = true;      // false: benchmark mode (no output files)
+  std::string data_dir;         // recorded in run.json
 };
 
 struct RunResult {

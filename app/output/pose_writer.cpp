@@ -1,0 +1,285 @@
+#include "app/output/pose_writer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "app/model/frames.h"
+#include "app/output/json_writer.h"
+#include "forces/contact_set.h"
+#include "forces/ligament_set.h"
+#include "forces/muscle_set.h"
+
+namespace spine {
+
+using SimTK::Vec3;
+
+namespace {
+
+// Sizes of the shapes that are only drawn, not part of the mechanics (the anthropometry gives
+// lengths and masses but no outlines): rough adult values, in m.
+constexpr double kThighRadius = 0.065, kShankRadius = 0.045, kTrunkRadius = 0.11, kHeadRadius = 0.10;
+constexpr double kThoracicRadius = 0.016;   // T1..T12 drawn inside the upper body
+constexpr double kFootHeight = 0.05, kFootWidth = 0.09;
+
+Json vec(const Vec3& v) {
+  Json a = Json::array();
+  for (int k = 0; k < 3; ++k) a.push(v[k]);
+  return a;
+}
+
+// A point given in G in the reference posture, in the body frame of segment `seg`.
+Vec3 inBody(const anthro::Segment& seg, const anthro::Vec3& p_G) {
+  return ~poseInGround(seg.origin_G, seg.pitch) * toVec3(p_G);
+}
+
+Json cylinder(const Vec3& centre, const Vec3& axis, double radius, double height) {
+  Json j = Json::object();
+  j["type"] = "cylinder";
+  j["centre"] = vec(centre);
+  j["axis"] = vec(axis.normalize());
+  j["radius"] = radius;
+  j["height"] = height;
+  return j;
+}
+
+Json capsule(const Vec3& a, const Vec3& b, double radius) {
+  Json j = Json::object();
+  j["type"] = "capsule";
+  j["a"] = vec(a);
+  j["b"] = vec(b);
+  j["radius"] = radius;
+  return j;
+}
+
+Json sphere(const Vec3& c, double radius) {
+  Json j = Json::object();
+  j["type"] = "sphere";
+  j["centre"] = vec(c);
+  j["radius"] = radius;
+  return j;
+}
+
+// An axis-aligned box in the body frame.
+Json box(const Vec3& lo, const Vec3& hi) {
+  Json j = Json::object();
+  j["type"] = "box";
+  j["centre"] = vec((lo + hi) / 2);
+  j["size"] = vec(hi - lo);
+  return j;
+}
+
+const anthro::Hinge* hingeWithChild(const anthro::Anthropometry& a, const std::string& child) {
+  for (const anthro::Hinge& h : a.hinges)
+    if (h.child == child) return &h;
+  return nullptr;
+}
+const anthro::Hinge* hingeWithParent(const anthro::Anthropometry& a, const std::string& parent) {
+  for (const anthro::Hinge& h : a.hinges)
+    if (h.parent == parent) return &h;
+  return nullptr;
+}
+
+Json shapesOf(const Model& M, const std::string& body) {
+  const anthro::Anthropometry& A = M.anthropometry;
+  const anthro::Segment& seg = A.segment(body);
+  Json shapes = Json::array();
+  const bool lumbar = body.size() == 2 && body[0] == 'L';
+  if (lumbar) {   // Eq. (3): the body frame is the cylinder's centre, its z axis the cylinder axis
+    const anthro::Vertebra& v = A.vertebra(body);
+    shapes.push(cylinder(Vec3(0), Vec3(0, 0, 1), v.cyl_radius, v.cyl_height));
+  } else if (body == "pelvis") {
+    const anthro::Vertebra& s1 = A.vertebra("S1");
+    Vec3 lo(SimTK::Infinity), hi(-SimTK::Infinity);
+    for (const anthro::Hinge& h : A.hinges)
+      if (h.parent == "pelvis") {
+        const Vec3 p = inBody(seg, h.centre_G);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+      }
+    const Vec3 s = inBody(seg, s1.centre_G);
+    if (lo[0] > hi[0]) lo = hi = s;   // no legs (pelvis fixed): a box around S1
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], s[k]), hi[k] = std::max(hi[k], s[k]);
+    shapes.push(box(lo - Vec3(0.03, 0.05, 0.04), hi + Vec3(0.02, 0.05, 0.06)));
+    shapes.push(cylinder(s, Vec3(0, 0, 1), 0.022, 0.03));   // the sacral body under the L5/S1 disc
+  } else if (body == "upper_body") {
+    // The thoracic column T12..T1 and C7 (Table 1 centres), a translucent trunk and the head.
+    const char* levels[] = {"T12", "T11", "T10", "T9", "T8", "T7", "T6", "T5", "T4", "T3", "T2", "T1", "C7"};
+    for (size_t i = 0; i < std::size(levels); ++i) {
+      const Vec3 c = inBody(seg, A.vertebra(levels[i]).centre_G);
+      const Vec3 next = inBody(seg, A.vertebra(levels[i + 1 < std::size(levels) ? i + 1 : i - 1]).centre_G);
+      const double gap = (next - c).norm();
+      const Vec3 axis = i + 1 < std::size(levels) ? next - c : c - next;
+      shapes.push(cylinder(c, axis, kThoracicRadius, 0.75 * gap));
+    }
+    const Vec3 t12 = inBody(seg, A.vertebra("T12").centre_G), c7 = inBody(seg, A.c7_G);
+    const Vec3 up = (c7 - t12).normalize();
+    Json trunk = capsule(t12 + Vec3(0.07, 0, 0), c7 + Vec3(0.05, 0, -0.06), kTrunkRadius);
+    trunk["translucent"] = true;
+    shapes.push(trunk);
+    Json head = sphere(c7 + 0.17 * up + Vec3(0.04, 0, 0), kHeadRadius);
+    head["translucent"] = true;
+    shapes.push(head);
+  } else if (body.rfind("thigh", 0) == 0 || body.rfind("shank", 0) == 0) {
+    const anthro::Hinge* top = hingeWithChild(A, body);
+    const anthro::Hinge* bottom = hingeWithParent(A, body);
+    if (top && bottom)
+      shapes.push(capsule(inBody(seg, top->centre_G), inBody(seg, bottom->centre_G),
+                          body[0] == 't' ? kThighRadius : kShankRadius));
+  } else if (body.rfind("foot", 0) == 0) {
+    Vec3 lo(SimTK::Infinity), hi(-SimTK::Infinity);
+    for (const anthro::ContactPoint& c : A.contacts)
+      if (c.body == body) {
+        const Vec3 p = inBody(seg, c.point_G);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+      }
+    if (lo[0] <= hi[0]) {
+      const double yMid = (lo[1] + hi[1]) / 2;
+      lo[1] = std::min(lo[1], yMid - kFootWidth / 2);
+      hi[1] = std::max(hi[1], yMid + kFootWidth / 2);
+      hi[2] = lo[2] + kFootHeight;
+      shapes.push(box(lo, hi));
+    }
+  }
+  return shapes;
+}
+
+std::string bodyName(const Model& M, SimTK::MobilizedBodyIndex i) {
+  for (const auto& [name, idx] : M.bodies)
+    if (idx == i) return name;
+  return "ground";
+}
+
+Json point(const Model& M, const LineStation& st) {
+  Json j = Json::object();
+  j["body"] = bodyName(M, st.body);
+  j["p"] = vec(st.station);
+  return j;
+}
+
+void formatNumber(std::ofstream& out, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", v);
+  out << buf;
+}
+
+}  // namespace
+
+std::string formatGeometry(const Model& M) {
+  Json g = Json::object();
+  g["scenario"] = M.scenario.name;
+  g["frames"] = "G: x anterior, y left, z up (m); body shapes and points in body frames";
+  Json bodies = Json::array();
+  for (const std::string& b : M.body_order) {
+    Json e = Json::object();
+    e["name"] = b;
+    e["shapes"] = shapesOf(M, b);
+    bodies.push(e);
+  }
+  g["bodies"] = bodies;
+  Json discs = Json::array();
+  for (const SpinalJoint& j : M.spinal_joints) {
+    const std::string caudal = bodyName(M, j.caudal), cranial = bodyName(M, j.cranial);
+    // Drawn as a flat cylinder at the disc frame F in the caudal body, as wide as the vertebra
+    // above and as high as the gap between the two vertebral cylinders.
+    double radius = 0.02, height = 0.01;
+    if (cranial.size() == 2 && cranial[0] == 'L') {
+      const anthro::Vertebra& up = M.anthropometry.vertebra(cranial);
+      radius = up.cyl_radius;
+      const anthro::Vertebra* lo = caudal.size() == 2 && caudal[0] == 'L' ? &M.anthropometry.vertebra(caudal) : nullptr;
+      const double hLo = lo ? lo->cyl_height : 0.03;   // the sacral cylinder drawn on the pelvis
+      const double gap = (toVec3(up.centre_G) - toVec3(lo ? lo->centre_G : M.anthropometry.vertebra("S1").centre_G)).norm();
+      height = std::max(0.004, gap - (up.cyl_height + hLo) / 2);
+    }
+    Json e = Json::object();
+    e["level"] = j.level;
+    e["caudal"] = caudal;
+    e["cranial"] = cranial;
+    e["fused"] = j.fused;
+    e["p"] = vec(j.X_caudal_F.p());
+    const SimTK::Vec4 q = j.X_caudal_F.R().convertRotationToQuaternion();
+    Json qa = Json::array();
+    for (int k = 0; k < 4; ++k) qa.push(q[k]);
+    e["q"] = qa;
+    e["radius"] = radius;
+    e["height"] = height;
+    discs.push(e);
+  }
+  g["discs"] = discs;
+  Json ligs = Json::array();
+  if (M.ligaments)
+    for (int i = 0; i < M.ligaments->size(); ++i) {
+      const LigamentElement& l = M.ligaments->element(i);
+      Json e = Json::object();
+      e["name"] = l.name;
+      e["type"] = l.type;
+      e["level"] = l.level;
+      e["a"] = point(M, l.caudal);
+      e["b"] = point(M, l.cranial);
+      ligs.push(e);
+    }
+  g["ligaments"] = ligs;
+  Json muscles = Json::array();
+  if (M.muscles)
+    for (int i = 0; i < M.muscles->size(); ++i) {
+      const MuscleElement& m = M.muscles->element(i);
+      Json e = Json::object();
+      e["name"] = m.name;
+      e["group"] = m.group;
+      e["region"] = m.region;
+      e["F_max"] = m.params.F_max;
+      Json path = Json::array();
+      for (const LineStation& st : m.path) path.push(point(M, st));
+      e["path"] = path;
+      muscles.push(e);
+    }
+  g["muscles"] = muscles;
+  Json contacts = Json::array();
+  if (M.contacts)
+    for (int i = 0; i < M.contacts->size(); ++i) {
+      const ContactPointElement& c = M.contacts->element(i);
+      Json e = Json::object();
+      e["name"] = c.name;
+      e["body"] = bodyName(M, c.body);
+      e["p"] = vec(c.station);
+      contacts.push(e);
+    }
+  g["contacts"] = contacts;
+  return g.dump(1);
+}
+
+PoseWriter::PoseWriter(const std::string& dir, const Model& model) : m_model(model), m_path(dir + "/poses.csv") {
+  const std::string geometryPath = dir + "/geometry.json";
+  std::ofstream geometry(geometryPath);
+  if (!(geometry << formatGeometry(model)))
+    throw std::runtime_error("cannot write " + geometryPath);
+  m_csv.open(m_path);
+  if (!m_csv) throw std::runtime_error("cannot open " + m_path + " for writing");
+  m_csv << "time_s";
+  for (const std::string& b : model.body_order)
+    for (const char* c : {"x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"}) m_csv << ',' << b << '_' << c;
+  if (model.ligaments)
+    for (int i = 0; i < model.ligaments->size(); ++i) m_csv << ",lig_" << model.ligaments->element(i).name << "_F_N";
+  if (model.muscles)
+    for (int i = 0; i < model.muscles->size(); ++i) m_csv << ",mus_" << model.muscles->element(i).name << "_F_N";
+  m_csv << '\n';
+}
+
+void PoseWriter::writeRow(const SimTK::State& s) {
+  const Model& M = m_model;
+  formatNumber(m_csv, s.getTime());
+  for (const std::string& b : M.body_order) {
+    const SimTK::Transform& X = M.body(b).getBodyTransform(s);
+    const SimTK::Vec4 q = X.R().convertRotationToQuaternion();
+    for (int k = 0; k < 3; ++k) m_csv << ',', formatNumber(m_csv, X.p()[k]);
+    for (int k = 0; k < 4; ++k) m_csv << ',', formatNumber(m_csv, q[k]);
+  }
+  if (M.ligaments)
+    for (int i = 0; i < M.ligaments->size(); ++i) m_csv << ',', formatNumber(m_csv, M.ligaments->read(s, i).tension);
+  if (M.muscles)
+    for (int i = 0; i < M.muscles->size(); ++i) m_csv << ',', formatNumber(m_csv, M.muscles->read(s, i).F_mtc);
+  m_csv << '\n';
+  m_csv.flush();
+  if (!m_csv) throw std::runtime_error("cannot write " + m_path);
+}
+
+}  // namespace spine

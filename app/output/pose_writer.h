@@ -1,0 +1,39 @@
+// The 3-D record of a run for the browser viewer (scripts/viewer.py, docs/output.md):
+//
+//   geometry.json  written once: per body the shapes to draw, in the body frame (the vertebral
+//                  cylinders of Eq. 3 for L5..L1, capsules and boxes for the rest), the disc
+//                  frames, and the body-fixed attachment points of every ligament line, muscle
+//                  path and contact point.
+//   poses.csv      one row per output sample (the rows of timeseries.csv): time, then per body
+//                  its origin in G and its orientation as a unit quaternion (w, x, y, z), then
+//                  the tension of every ligament line and muscle (N).
+//
+// With the poses and the body-fixed points the viewer places every line end itself, so a row
+// stays small (13 bodies x 7 numbers + one force per line).
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "Simbody.h"
+#include "app/model/model.h"
+
+namespace spine {
+
+class PoseWriter {
+ public:
+  // Writes DIR/geometry.json and opens DIR/poses.csv; throws std::runtime_error naming the file.
+  PoseWriter(const std::string& dir, const Model& model);
+  // One row; the state must be realized to Velocity.
+  void writeRow(const SimTK::State& s);
+
+ private:
+  const Model& m_model;
+  std::string m_path;
+  std::ofstream m_csv;
+};
+
+// The geometry.json document (exposed for tests).
+std::string formatGeometry(const Model& model);
+
+}  // namespace spine
