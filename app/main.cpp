@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     if (o.command == "compare") return compareCommand(o);
     if (o.command == "info") return infoCommand(o);
     if (o.command == "bench") return benchCommand(o);
+    if (o.command == "view") return viewCommand(o);
     std::fprintf(stdout, "%s", usage().c_str());
     return 0;
   } catch (const std::exception& e) {

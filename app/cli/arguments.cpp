@@ -9,8 +9,9 @@ std::string usage() {
   return "usage:\n"
          "  spinesim run SCENARIO.xml [--out DIR] [--variant V] [--data DIR] [--quiet]\n"
          "  spinesim compare SCENARIO.xml [--out DIR] [--jobs N] [--no-report] [--data DIR]\n"
-         "  spinesim info SCENARIO.xml [--json] [--data DIR]\n"
+         "  spinesim info SCENARIO.xml [--json] [--data DIR] [--muscles | --ligaments | --coordinates]\n"
          "  spinesim bench SCENARIO.xml [--integrators cpodes,rk-merson,rk3,semi-explicit-euler2] [--time T]\n"
+         "  spinesim view RUN_DIR [--out FILE.html]   (3-D viewer page; default RUN_DIR/view.html)\n"
          "disc variants V: nonlinear, linear-GM, linear-H, linear-M\n";
 }
 
@@ -23,7 +24,8 @@ Options parseArguments(int argc, char** argv) {
     o.command = "help";
     return o;
   }
-  if (o.command != "run" && o.command != "compare" && o.command != "info" && o.command != "bench")
+  if (o.command != "run" && o.command != "compare" && o.command != "info" && o.command != "bench" &&
+      o.command != "view")
     throw std::invalid_argument("unknown command '" + o.command + "'; expected run, compare, info or bench");
   auto value = [&](int& i) -> std::string {
     if (i + 1 >= argc) throw std::invalid_argument(std::string(argv[i]) + " needs a value");
@@ -37,6 +39,7 @@ Options parseArguments(int argc, char** argv) {
     else if (a == "--jobs") o.jobs = std::stoi(value(i));
     else if (a == "--time") o.bench_time = std::stod(value(i));
     else if (a == "--json") o.json = true;
+    else if (a == "--muscles" || a == "--ligaments" || a == "--coordinates") o.info_list = a.substr(2);
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--no-report") o.report = false;
     else if (a == "--integrators") {

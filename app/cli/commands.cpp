@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <map>
 
+#include "app/cli/compare_progress.h"
+#include "app/cli/info_lists.h"
+#include "app/cli/install_paths.h"
 #include "app/model/model.h"
 #include "app/output/json_writer.h"
 #include "app/scenario/scenario_reader.h"
@@ -21,7 +24,7 @@ namespace spine::cli {
 
 namespace {
 
-std::string dataDir(const Options& o) { return o.data_dir.empty() ? std::string(SPINE_DATA_DIR) : o.data_dir; }
+std::string dataDir(const Options& o) { return o.data_dir.empty() ? installedDataDir() : o.data_dir; }
 
 Scenario loadScenario(const Options& o) {
   Scenario sc = readScenario(o.scenario);
@@ -70,10 +73,14 @@ int compareCommand(const Options& o) {
   std::map<pid_t, std::string> running;
   std::vector<std::string> runDirs;
   int failures = 0;
+  std::vector<ChildRun> children;   // for the progress line (app/cli/compare_progress.h)
+  for (DiscVariant v : kAllVariants) children.push_back({toString(v), out + "/" + toString(v)});
   auto waitOne = [&]() {
     int status = 0;
-    const pid_t pid = ::wait(&status);
+    const pid_t pid = waitWithProgress(&status, children, !o.quiet && isatty(2));
     if (pid <= 0) return;
+    for (ChildRun& c : children)
+      if (c.name == running[pid]) c.state = ChildRun::State::Done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     std::printf("  %-10s %s\n", running[pid].c_str(), ok ? "done" : "FAILED (see its log.txt)");
     std::fflush(stdout);
@@ -88,7 +95,8 @@ int compareCommand(const Options& o) {
     const std::string dir = out + "/" + name;
     runDirs.push_back(dir);
     if (int(running.size()) >= o.jobs) waitOne();
-    std::string cmd = "mkdir -p '" + dir + "' && exec '" + o.self + "' run '" + o.scenario + "' --variant " + name +
+    children[runDirs.size() - 1].state = ChildRun::State::Running;
+    std::string cmd = "mkdir -p '" + dir + "' && rm -f '" + dir + "/timeseries.csv' && exec '" + o.self + "' run '" + o.scenario + "' --variant " + name +
                       " --out '" + dir + "' --quiet" + (o.data_dir.empty() ? "" : " --data '" + o.data_dir + "'") +
                       " > '" + dir + "/log.txt' 2>&1";
     const pid_t pid = ::fork();
@@ -102,7 +110,7 @@ int compareCommand(const Options& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("4 runs finished in %.1f wall s (%d failed)\n", wall, failures);
   if (o.report) {
-    std::string cmd = "python3 '" + std::string(SPINE_SCRIPTS_DIR) + "/report.py' --out '" + out + "/report'";
+    std::string cmd = "python3 '" + installedScriptsDir() + "/report.py' --out '" + out + "/report'";
     for (const std::string& d : runDirs) cmd += " '" + d + "'";
     std::printf("report: %s\n", cmd.c_str());
     std::fflush(stdout);
@@ -120,6 +128,7 @@ int infoCommand(const Options& o) {
   auto model = buildModel(sc, dataDir(o));
   const Model& M = *model;
   const SimTK::State s = model->makeInitialState();
+  if (!o.info_list.empty()) return printInfoList(M, o.info_list, o.json);
   Json j = Json::object();
   j["scenario"] = sc.name;
   j["variant"] = toString(sc.discs.variant);

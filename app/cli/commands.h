@@ -17,6 +17,7 @@ struct Options {
   double bench_time = -1;      // bench --time: simulated seconds (default: the scenario's)
   int jobs = 2;                // compare --jobs
   bool json = false;           // info --json
+  std::string info_list;       // info --muscles | --ligaments | --coordinates
   bool quiet = false;          // no progress line
   bool report = true;          // compare --no-report
   std::string self;            // argv[0], to start child runs
@@ -30,5 +31,6 @@ int runCommand(const Options& o);
 int compareCommand(const Options& o);
 int infoCommand(const Options& o);
 int benchCommand(const Options& o);
+int viewCommand(const Options& o);   // app/cli/view_command.cpp
 
 }  // namespace spine::cli

@@ -18,7 +18,7 @@ namespace {
 
 // Sizes of the shapes that are only drawn, not part of the mechanics (the anthropometry gives
 // lengths and masses but no outlines): rough adult values, in m.
-constexpr double kThighRadius = 0.065, kShankRadius = 0.045, kTrunkRadius = 0.11, kHeadRadius = 0.10;
+constexpr double kThighRadius = 0.055, kShankRadius = 0.04, kTrunkRadius = 0.12, kHeadRadius = 0.10;
 constexpr double kThoracicRadius = 0.016;   // T1..T12 drawn inside the upper body
 constexpr double kFootHeight = 0.05, kFootWidth = 0.09;
 
@@ -113,10 +113,15 @@ Json shapesOf(const Model& M, const std::string& body) {
     }
     const Vec3 t12 = inBody(seg, A.vertebra("T12").centre_G), c7 = inBody(seg, A.c7_G);
     const Vec3 up = (c7 - t12).normalize();
-    Json trunk = capsule(t12 + Vec3(0.07, 0, 0), c7 + Vec3(0.05, 0, -0.06), kTrunkRadius);
+    // The trunk outline: an ellipsoid from below T12 to the shoulders, ventral of the column.
+    Json trunk = Json::object();
+    trunk["type"] = "ellipsoid";
+    trunk["centre"] = vec((t12 + c7) / 2 + Vec3(0.08, 0, -0.02));
+    trunk["radii"] = vec(Vec3(kTrunkRadius, 0.17, 0.62 * (c7 - t12).norm()));
+    trunk["axis"] = vec(up);
     trunk["translucent"] = true;
     shapes.push(trunk);
-    Json head = sphere(c7 + 0.17 * up + Vec3(0.04, 0, 0), kHeadRadius);
+    Json head = sphere(c7 + 0.15 * up + Vec3(0.03, 0, 0), kHeadRadius);
     head["translucent"] = true;
     shapes.push(head);
   } else if (body.rfind("thigh", 0) == 0 || body.rfind("shank", 0) == 0) {

@@ -67,14 +67,20 @@ double minHeelForce(const Model& M, const SimTK::State& s) {
 
 class Progress {
  public:
-  Progress(bool on, double tEnd) : m_on(on), m_tEnd(tEnd), m_t0(Clock::now()), m_last(m_t0) {}
-  void update(double t, long steps, const char* phase) {
+  Progress(bool on, double tEnd, const StopCondition* heel)
+      : m_on(on), m_tEnd(tEnd), m_heel(heel), m_t0(Clock::now()), m_last(m_t0) {}
+  // heelForce: the smaller heel force (N), for a run that ends at heel lift-off.
+  void update(double t, long steps, const char* phase, double heelForce) {
     if (!m_on) return;
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - m_last).count() < 1.0) return;
     m_last = now;
     const double wall = secondsSince(m_t0);
-    if (std::isfinite(m_tEnd))
+    if (m_heel)   // the expected end is the heel lift-off, not the safety time limit
+      std::fprintf(stderr, "\r  %s t = %.4f s until heel lift-off (heel force %.1f N, ends at %.1f N; "
+                   "at the latest t = %.3g s), %ld steps, %.1f wall s   ", phase, t, heelForce, m_heel->value,
+                   m_tEnd, steps, wall);
+    else if (std::isfinite(m_tEnd))
       std::fprintf(stderr, "\r  %s t = %.4f s of %.3f s (%3.0f%%), %ld steps, %.1f wall s   ", phase, t, m_tEnd,
                    100.0 * t / m_tEnd, steps, wall);
     else
@@ -88,6 +94,7 @@ class Progress {
  private:
   bool m_on;
   double m_tEnd;
+  const StopCondition* m_heel;
   Clock::time_point m_t0, m_last;
   bool m_printed = false;
 };
@@ -129,7 +136,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   double holdStart = -1;
   bool heelArmed = false;
   KeyResults keys(M);
-  Progress progress(opt.progress, tEnd);
+  Progress progress(opt.progress, tEnd, heel);
 
   auto record = [&](const SimTK::State& s) {
     M.system.realize(s, rowStage);
@@ -208,7 +215,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     lastGood = s;
     M.system.realize(s, SimTK::Stage::Velocity);
     recordFeedback(s);
-    progress.update(t, stepsBefore + integ->getNumStepsTaken(), settling ? "settling" : "running ");
+    progress.update(t, stepsBefore + integ->getNumStepsTaken(), settling ? "settling" : "running ",
+                    heel && opt.progress ? minHeelForce(M, s) : 0.0);
 
     if (t >= tNextCheck - 1e-12) {
       tNextCheck += dtCheck;

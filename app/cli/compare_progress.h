@@ -1,0 +1,26 @@
+// Progress of the child runs of `spinesim compare`: while waiting for a child, one status line
+// (on a terminal, rewritten every second) with the simulated time each run has written so far,
+// read from the last row of its timeseries.csv.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace spine::cli {
+
+struct ChildRun {
+  std::string name;   // the variant
+  std::string dir;    // its run folder
+  enum class State { Waiting, Running, Done } state = State::Waiting;
+};
+
+// Waits for any child (like wait(2)); prints progress lines on stderr if `show`.
+pid_t waitWithProgress(int* status, const std::vector<ChildRun>& runs, bool show);
+
+// Simulated time of the last complete row of DIR/timeseries.csv; < 0 if none yet.
+double lastRowTime(const std::string& dir);
+
+}  // namespace spine::cli
