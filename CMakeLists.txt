@@ -67,3 +67,15 @@ if(VALIDATION_TEST_SOURCES)
   add_dependencies(spine_validation_tests spinesim)
   catch_discover_tests(spine_validation_tests TEST_PREFIX "validation: " PROPERTIES LABELS validation)
 endif()
+
+# Tests outside Catch2: the browser tests (headless Chromium), the run-folder reproduction, the
+# documented examples and the install (test/app/tests.cmake).
+include(test/browser/tests.cmake)
+include(test/app/tests.cmake)
+
+# cmake --install build --prefix P: P/bin/spinesim finds P/share/spinesim/{data,scripts}
+# (app/cli/install_paths.h).
+install(TARGETS spinesim RUNTIME DESTINATION bin)
+install(DIRECTORY data/ DESTINATION share/spinesim/data)
+install(DIRECTORY scripts/ DESTINATION share/spinesim/scripts FILES_MATCHING PATTERN "*.py" PATTERN "*.html")
+install(DIRECTORY docs/ DESTINATION share/doc/spinesim)

@@ -3,7 +3,9 @@
 set -euo pipefail
 # libopenblas0-serial: an optimised single-threaded BLAS/LAPACK for the CPodes Newton solves (the
 # reference BLAS made LU factorisation 30 % of the run time); it installs itself as the default.
-pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev catch2 libopenblas0-serial python3 python3-matplotlib python3-numpy)
+# libjs-three: three.js, inlined into the 3-D viewer page (scripts/viewer.py); chromium: headless
+# browser for the tests of the viewer and the report (test/browser).
+pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev catch2 libopenblas0-serial python3 python3-matplotlib python3-numpy libjs-three chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

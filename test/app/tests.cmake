@@ -1,0 +1,1 @@
+# Script-driven tests of the app (install, documented examples): see the files named below.
