@@ -22,6 +22,9 @@ import debian_python
 debian_python.require("numpy", "matplotlib")
 
 import report_figures as figs  # noqa: E402
+import report_provenance as prov  # noqa: E402
+import report_verdict as verdict  # noqa: E402
+import viewer  # noqa: E402
 import report_tables as tabs  # noqa: E402
 import rundata as rd  # noqa: E402
 import summarize  # noqa: E402
@@ -38,6 +41,10 @@ figure { margin: 1.5em 0; border-top: 1px solid #ddd; padding-top: 0.5em; }
 figure img { max-width: 100%; }
 figcaption { font-size: 0.9em; } .needs { color: #555; font-family: monospace; font-size: 0.85em; }
 .note { color: #7a4b00; font-size: 0.9em; } .skipped { background: #fff4e0; padding: 0.5em; margin: 1em 0; }
+.caveat { background: #fff4e0; border-left: 4px solid #d08000; padding: 0.3em 0.8em; margin: 0.5em 0; font-size: 0.9em; }
+.caveat ul { margin: 0.2em 0; padding-left: 1.2em; }
+td.met { background: #dff3df; } td.notmet { background: #f8dede; }
+.wasrun { margin: 0.3em 0; }
 """
 
 
@@ -113,16 +120,105 @@ def section_html(kind, tables, figures):
             + "<h3>Figures</h3>" + "".join(figure_html(f) for f in figures))
 
 
-def write_html(path, runs, sections, skipped):
+def docs_link(outdir, page):
+    """Relative link from the report folder to a docs page (source tree or installed share/doc)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for docs in (os.path.join(here, "..", "docs"), os.path.join(here, "..", "..", "doc", "spinesim")):
+        target = os.path.join(docs, page)
+        if os.path.exists(target):
+            return os.path.relpath(target, os.path.abspath(outdir))
+    return page
+
+
+def what_was_run_html(runs, provs):
+    """The first section: one line per kind of run, then the caveats (shared ones listed once)."""
+    kinds = {}
+    for r, p in zip(runs, provs):
+        kinds.setdefault(r.kind, []).append((r, p))
+    lines = []
+    caveats = {}
+    for kind, items in kinds.items():
+        p0 = items[0][1]
+        same = lambda f: len({f(p) for _, p in items}) == 1  # noqa: E731
+        desc = [f"<b>{len(items)} {kind} run(s)</b> ({', '.join(html.escape(r.label) for r, _ in items)})"]
+        for name, f in (("subject", prov.Provenance.subject), ("discs", prov.Provenance.discs),
+                        ("stimulation", prov.Provenance.stimulation), ("controller", prov.Provenance.controller),
+                        ("integrator", prov.Provenance.integrator), ("program", prov.Provenance.version)):
+            if name == "discs" and not same(f):
+                desc.append("discs: one variant per run")
+            else:
+                desc.append(f"{name}: " + html.escape(f(p0) if same(f) else "differs per run (table below)"))
+        lines.append("<p class='wasrun'>" + "; ".join(desc) + ".</p>")
+        for r, p in items:
+            for c in p.caveats(kind):
+                caveats.setdefault(c, []).append(r.label)
+    items = "".join(f"<li>{html.escape(c)} ({', '.join(html.escape(x) for x in who)})</li>"
+                    for c, who in caveats.items())
+    box = ("<div class='caveat'><b>Not the paper's configuration:</b><ul>" + items + "</ul></div>") if items else ""
+    return "<h2 id='what-was-run'>What was run</h2>" + "".join(lines) + box + \
+        f"<p class='note'>{html.escape(prov.MODEL_CHOICES)}</p>"
+
+
+def verdict_html(sections_verdicts, outdir):
+    rows = []
+    for v in sections_verdicts:
+        link = docs_link(outdir, v.page)
+        rows.append(f"<tr><td>{html.escape(v.quantity)}</td><td>{html.escape(v.run)}</td><td>{html.escape(v.paper)}"
+                    f"</td><td>{html.escape(v.ours)}</td><td>{html.escape(v.tolerance)}</td>"
+                    f"<td class='{'met' if v.met else 'notmet'}'>{'met' if v.met else 'NOT met'}</td>"
+                    f"<td><a href='{html.escape(link)}'>{html.escape(v.page)}</a></td></tr>")
+    met = sum(v.met for v in sections_verdicts)
+    return (f"<h2>Verdict: {met} of {len(sections_verdicts)} checks met</h2>"
+            "<table id='verdict'><thead><tr><th>quantity</th><th>run</th><th>paper</th><th>ours</th>"
+            "<th>tolerance (validation tests)</th><th>verdict</th><th>why</th></tr></thead><tbody>"
+            + "".join(rows) + "</tbody></table>")
+
+
+def configuration_html(runs, provs, viewers):
+    header, rows = prov.configuration_rows(runs, provs)
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header + ["3-D view"])
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row)
+                   + (f"<td><a href='{html.escape(viewers[r.label])}'>open</a></td>" if r.label in viewers
+                      else "<td>–</td>") + "</tr>" for r, row in zip(runs, rows))
+    return (f"<h3 id='configuration'>Configuration of each run (scenario.xml, run.json)</h3>"
+            f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
+
+
+def write_viewers(runs, outdir):
+    """The 3-D viewer page of each run that has poses (scripts/viewer.py); {label: file}."""
+    out = {}
+    for r in runs:
+        if not os.path.exists(os.path.join(r.path, "poses.csv")):
+            continue
+        name = f"view_{r.label}.html".replace("/", "_")
+        try:
+            viewer.write_page(r.path, os.path.join(outdir, name))
+            out[r.label] = name
+        except SystemExit as e:   # viewer.fail(): no three.js, bad files -- the report goes on
+            print(f"report.py: no 3-D view of {r.path}: {e}", file=sys.stderr)
+    return out
+
+
+# The verdict table's position on the first screen, read by test/browser/report_test.py.
+LAYOUT_PROBE = ("<script>window.addEventListener('load', function () { var v = document.getElementById('verdict');"
+                " document.body.setAttribute('data-verdict-top', v ? Math.round(v.getBoundingClientRect().top) : -1);"
+                " });</script>")
+
+
+def write_html(path, runs, sections, skipped, verdicts=(), provs=None, viewers=None):
     stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
+    outdir = os.path.dirname(path)
+    provs = provs or prov.provenances(runs)
     body = (f"<h1>spinesim report</h1><p>{len(runs)} run(s), generated {stamp}. Reproduces Rupp et al. (2015), "
             "Biomech Model Mechanobiol, doi 10.1007/s10237-015-0656-2. SI data shown in the paper's units "
             "(mm, deg). Tables also in <a href='tables.md'>tables.md</a> and <a href='tables.csv'>tables.csv</a>."
-            "</p><h2>Runs</h2>" + runs_html(runs) + skipped_html(skipped)
+            "</p>" + what_was_run_html(runs, provs) + verdict_html(list(verdicts), outdir)
+            + "<h2>Runs</h2>" + configuration_html(runs, provs, viewers or {}) + runs_html(runs)
+            + skipped_html(skipped)
             + "".join(section_html(kind, t, f) for kind, t, f in sections))
     with open(path, "w", encoding="utf-8") as f:
         f.write(f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>spinesim report</title>"
-                f"<style>{CSS}</style></head><body>{body}</body></html>\n")
+                f"<style>{CSS}</style></head><body>{body}{LAYOUT_PROBE}</body></html>\n")
 
 
 # ---------------------------------------------------------------- CLI
@@ -138,7 +234,9 @@ def make_report(run_dirs, outdir, kind=None, gif=True):
     all_tables = [tabs.runs_table(runs), tabs.results_table(runs)] + [t for _, ts, _ in sections for t in ts]
     tabs.write_csv(all_tables, os.path.join(outdir, "tables.csv"))
     tabs.write_markdown(all_tables, os.path.join(outdir, "tables.md"), "spinesim report tables")
-    write_html(os.path.join(outdir, "index.html"), runs, sections, skipped)
+    verdicts = [v for k, rs in group_by_kind(usable) for v in verdict.verdicts(k, rs)]
+    viewers = write_viewers(usable, outdir)
+    write_html(os.path.join(outdir, "index.html"), runs, sections, skipped, verdicts, viewers=viewers)
     return runs, skipped
 
 

@@ -8,3 +8,9 @@ if(Python3_FOUND)
   set_tests_properties(browser_viewer
                        PROPERTIES SKIP_RETURN_CODE 77 LABELS browser TIMEOUT 600)
 endif()
+if(Python3_FOUND)
+  add_test(NAME browser_report
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/browser/report_test.py
+                   --work ${CMAKE_BINARY_DIR}/test_browser/report)
+  set_tests_properties(browser_report PROPERTIES SKIP_RETURN_CODE 77 LABELS browser TIMEOUT 600)
+endif()

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# `cmake --install` to a prefix (issue 13): the installed spinesim finds its data and the report
+# script next to itself, not in the source tree. usage: install_test.sh BUILD_DIR
+set -euo pipefail
+build="$1"
+prefix="$(mktemp -d)"
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "$build" --prefix "$prefix" > /dev/null
+fail=0
+check() { if eval "$2"; then echo "ok    $1"; else echo "FAIL  $1"; fail=1; fi; }
+check "the program is installed" "[ -x '$prefix/bin/spinesim' ]"
+check "the data are installed" "[ -f '$prefix/share/spinesim/data/scenarios/flexion.xml' ] && [ -f '$prefix/share/spinesim/data/model/ligaments.csv' ]"
+check "the report and viewer scripts are installed" "[ -f '$prefix/share/spinesim/scripts/report.py' ] && [ -f '$prefix/share/spinesim/scripts/viewer_template.html' ]"
+# A short run from another folder: run.json names the data directory that was used.
+work="$prefix/work"
+mkdir -p "$work"
+cat > "$work/short.xml" <<'XML'
+<scenario name="installed"><pelvis mode="fixed"/><stop time="0.002"/><output interval="0.001"/></scenario>
+XML
+(cd "$work" && "$prefix/bin/spinesim" run short.xml --out out --quiet > log.txt 2>&1) || { cat "$work/log.txt"; fail=1; }
+data_used="$(sed -n 's/.*"data_directory": "\(.*\)".*/\1/p' "$work/out/run.json")"
+check "the installed program uses the installed data ($data_used)" "[ '$data_used' = '$(realpath "$prefix/share/spinesim/data")' ]"
+check "the installed program writes the 3-D viewer page" "'$prefix/bin/spinesim' view '$work/out' > /dev/null && [ -s '$work/out/view.html' ] || [ ! -d /usr/share/javascript/three ]"
+exit $fail
