@@ -118,8 +118,9 @@ def series_values(run, s):
 
 # ---------------------------------------------------------------- generic grid vs -ΔL
 
-def lordosis_grid(res, runs, panels, outdir, filename, height=2.8):
-    """Rows = panels, columns = variants, shared axes; each series plotted against -ΔL."""
+def lordosis_grid(res, runs, panels, outdir, filename, height=2.8, paper=None):
+    """Rows = panels, columns = variants, shared axes; each series plotted against -ΔL.
+    paper(ax, run, panel index): draws the paper's values into a panel (end values as markers)."""
     ok, notes = split_runs(runs, ["lordosis_rad"], panel_columns(panels))
     res.notes += notes
     if not ok:
@@ -130,6 +131,8 @@ def lordosis_grid(res, runs, panels, outdir, filename, height=2.8):
     for j, run in enumerate(ok):
         x = rd.neg_delta_lordosis_deg(run)
         for i, panel in enumerate(panels):
+            if paper:
+                paper(axes[i][j], run, i)
             draw_panel(axes[i][j], run, x, panel)
             axes[i][j].set_title(f"{chr(65 + i)}  {run.label}")
             if j == 0:
@@ -215,7 +218,25 @@ def fig03(runs, outdir):
                        "lordosis_rad, disc_<lvl>_Fz_N, disc_<lvl>_My_Nm")
     panels = [Panel("restoring force in IVD F_z [N]", level_series("Fz", "N")),
               Panel("restoring moment in IVD M_y [N m]", level_series("My", "Nm"))]
-    return lordosis_grid(res, runs, panels, outdir, "fig03_disc_loads.png")
+    res.notes.append("Paper (markers ◆ at the paper's ΔL range): the paper gives no curve data for Fig. 3, only the "
+                     "increase of F_z (and, nl, of M_y) from t_SET to t_end at L1/2 and L4/5 (Sect. 3.1, 3.2); "
+                     "the markers are our value at t_SET plus the paper's increase (with the sign of our change), at the "
+                     "paper's −ΔL at t_end.")
+
+    def paper(ax, run, i):
+        table = (pv.FZ_INCREASE_N if i == 0 else pv.MY_INCREASE_NM).get(run.key, {})
+        x_end = pv.TABLE3_RANGE_DEG.get(run.key, {}).get("lordosis")
+        col = "Fz_N" if i == 0 else "My_Nm"
+        for lvl, inc in table.items():
+            c = f"disc_{lvl}_{col}"
+            if x_end is None or not run.has(c):
+                continue
+            start = rd.value_at(run, c, run.t_set)
+            # The paper quotes the size of the change; its sign follows ours (our M_y is negative here).
+            sign = -1.0 if rd.value_at(run, c, run.t_end) < start else 1.0
+            ax.plot([x_end], [start + sign * inc], marker="D", markersize=7, linestyle="none", color=LEVEL_COLOR[lvl],
+                    markeredgecolor="black", label=f"paper {rd.LEVEL_NAMES[lvl]} (end value)")
+    return lordosis_grid(res, runs, panels, outdir, "fig03_disc_loads.png", paper=paper)
 
 
 def fig04(runs, outdir):
@@ -229,6 +250,7 @@ def fig04(runs, outdir):
               Panel("ligament force anterior [N]",
                     [Series(f"ligsum_{lvl}_anterior_N", rd.LEVEL_NAMES[lvl], bold=lvl == "L4L5",
                             color=LEVEL_COLOR[lvl]) for lvl in rd.LEVELS])]
+    res.notes.append("Paper: Fig. 4 has curves but the text quotes no numbers for them, so no paper values are drawn.")
     return lordosis_grid(res, runs, panels, outdir, "fig04_ligaments.png")
 
 
@@ -242,7 +264,13 @@ def fig05(runs, outdir):
                     [Series(f"musgroup_{g}_Fnorm", g, 100.0, color=GROUP_COLOR[g]) for g in rd.ABDOMINAL_GROUPS]),
               Panel("F_M/F_max back [%]",
                     [Series(f"musgroup_{g}_Fnorm", g, 100.0, color=GROUP_COLOR[g]) for g in rd.BACK_GROUPS])]
-    return lordosis_grid(res, runs, panels, outdir, "fig05_muscles.png")
+    res.notes.append(f"Paper: only the bound 'all F_M/F_max < {pv.MUSCLE_FNORM_MAX_PERCENT} %' (Sect. 3.1, nl), drawn "
+                     "as a dashed line; the paper's curves are not given as numbers.")
+
+    def paper(ax, run, i):
+        ax.axhline(pv.MUSCLE_FNORM_MAX_PERCENT, color="gray", linestyle="--", linewidth=1,
+                   label=f"paper: all < {pv.MUSCLE_FNORM_MAX_PERCENT} %")
+    return lordosis_grid(res, runs, panels, outdir, "fig05_muscles.png", paper=paper)
 
 
 def fig08(runs, outdir):
@@ -254,6 +282,9 @@ def fig08(runs, outdir):
               ("tot", "tot", "tab:red")]
     panels = [Panel("internal loads in joint L4/5 F_z,load [N]",
                     [Series(f"load_L4L5_{k}_N", name, bold=k == "tot", color=c) for k, name, c in styles])]
+    res.notes.append(f"Paper (nl): the disc force at L4/5 is {pv.PAPER_L4L5_UPRIGHT_N:.0f} N upright and "
+                     f"{pv.PAPER_L4L5_FLEXED_N:.0f} N at t_end (Sect. 4.4; Fig. 7); the text gives no numbers for the "
+                     "virtual-joint components of Fig. 8, so none are drawn.")
     return lordosis_grid(res, runs, panels, outdir, "fig08_L4L5_load_sharing.png", height=3.4)
 
 
@@ -264,7 +295,20 @@ def fig11(runs, outdir):
                        "lordosis_rad, disc_<lvl>_rz_m, disc_<lvl>_phiy_rad")
     panels = [Panel("vert. displacement Δr_z [mm]", level_series("rz", "m", rd.M_TO_MM, True)),
               Panel("ang. displacement Δφ_y [deg]", level_series("phiy", "rad", rd.RAD_TO_DEG, True))]
-    return lordosis_grid(res, runs, panels, outdir, "fig11_disc_deformation.png")
+    res.notes.append("Paper (nl, markers ◆): the ranges of r_z and φ_y per level at t_end (App. 7, Figs. 12, 13), "
+                     "plotted as end values −range (r_z shrinks) and +range (φ_y grows) at the paper's −ΔL at t_end; "
+                     "the paper gives no curve data.")
+
+    def paper(ax, run, i):
+        if run.key != "nl":
+            return
+        x_end = pv.TABLE3_RANGE_DEG["nl"]["lordosis"]
+        values = pv.PAPER_RZ_RANGE_MM if i == 0 else pv.PAPER_PHIY_RANGE_DEG
+        sign = -1.0 if i == 0 else 1.0
+        for lvl, v in values.items():
+            ax.plot([x_end], [sign * v], marker="D", markersize=7, linestyle="none", color=LEVEL_COLOR[lvl],
+                    markeredgecolor="black", label=f"paper {rd.LEVEL_NAMES[lvl]} (end value)")
+    return lordosis_grid(res, runs, panels, outdir, "fig11_disc_deformation.png", paper=paper)
 
 
 def fig06(runs, outdir):
@@ -426,42 +470,64 @@ def draw_posture(ax, points, **style):
     return ax.plot(xs, zs, marker="o", markersize=3, **style)[0]
 
 
+STICK_LABEL_ROOM = 0.32   # m left of the posture kept free for the body labels
+
+
+def label_posture(ax, points):
+    """Body names left of the t_SET posture, inside the axes (clear of the ticks)."""
+    for body, x, z in points:
+        ax.annotate(body, (x, z), xytext=(-6, 0), textcoords="offset points", ha="right", va="center",
+                    fontsize=7, color="dimgray")
+
+
+def stick_panels(n, height):
+    """One panel per variant, side by side, sharing both axes; at least 8 inches wide."""
+    width = max(8.0, 2.5 * n + 1.0)
+    fig, axes = plt.subplots(1, n, sharex=True, sharey=True, squeeze=False, figsize=(width, height))
+    return fig, axes[0]
+
+
+def stick_legend(fig, color="black"):
+    handles = [plt.Line2D([], [], color="gray", linestyle="--", marker="o", markersize=3, label="t_SET"),
+               plt.Line2D([], [], color=color, linewidth=2, marker="o", markersize=3,
+                          label="t_end (colour: variant)")]
+    fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False)
+
+
 def fig_stick(runs, outdir):
     res = FigureResult("stick", "Sagittal stick figure at t_SET and t_end",
                        "Body frame origins in the global frame (x ventral, z up) joined foot – shank – thigh – "
-                       "pelvis – L5 … L1 – upper body – C7: grey dashed at t_SET, coloured at t_end.", STICK_NEEDS)
+                       "pelvis – L5 … L1 – upper body – C7: grey dashed at t_SET, coloured at t_end; one panel per "
+                       "variant.", STICK_NEEDS)
     ok, notes = stick_runs(runs)
     res.notes += notes
     if not ok:
         res.notes.append("figure skipped: no run has the pos_ columns")
         return res
-    fig, axes = plt.subplots(1, len(ok), sharex=True, sharey=True, squeeze=False,
-                             figsize=(2.6 * len(ok) + 0.8, 5.2))
+    fig, axes = stick_panels(len(ok), 7.0)
     for j, run in enumerate(ok):
-        ax = axes[0][j]
+        ax = axes[j]
         start = rd.stick_points(run, run.t_set)
-        draw_posture(ax, start, color="gray", linestyle="--", label=f"t_SET {run.t_set:.2f} s")
-        draw_posture(ax, rd.stick_points(run, run.t_end), linewidth=2, label=f"t_end {run.t_end:.2f} s",
-                     color=variant_style(run.key, j)["color"])
+        draw_posture(ax, start, color="gray", linestyle="--")
+        draw_posture(ax, rd.stick_points(run, run.t_end), linewidth=2, color=variant_style(run.key, j)["color"])
+        label_posture(ax, start)
         if j == 0:
-            for body, x, z in start:
-                ax.annotate(body, (x, z), xytext=(-4, 0), textcoords="offset points", ha="right", fontsize=6)
             ax.set_ylabel("z [m]")
         ax.axhline(0.0, color="saddlebrown", linewidth=1)
         set_stick_limits(ax, ok)
         ax.set_xlabel("x (ventral) [m]")
-        ax.set_title(run.label)
-        ax.legend(loc="lower right")
+        ax.set_title(f"{run.label}\nt_SET {run.t_set:.2f} s → t_end {run.t_end:.2f} s", fontsize=9)
     fig.suptitle(res.title)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.04, 1, 0.95))
+    stick_legend(fig)
     res.file = save(fig, outdir, "stick_figure.png")
     return res
 
 
 def fig_stick_animation(runs, outdir, frames=40):
-    res = FigureResult("stick_gif", "Animated stick figure over t_sim (all variants)",
-                       "The posture of every variant over t_sim = t − t_SET; a variant that ended earlier keeps "
-                       "its last posture.", STICK_NEEDS)
+    res = FigureResult("stick_gif", "Animated stick figure over t_sim (one panel per variant)",
+                       "The posture of every variant over t_sim = t − t_SET (grey dashed: at t_SET); a variant "
+                       "that ended earlier keeps its last posture. 100 dpi, at least 800 × 800 px.", STICK_NEEDS)
     ok, notes = stick_runs(runs)
     res.notes += notes
     if not ok:
@@ -470,26 +536,33 @@ def fig_stick_animation(runs, outdir, frames=40):
     if importlib.util.find_spec("PIL") is None:
         res.notes.append("animation skipped: Pillow (python3-pil) not installed")
         return res
-    fig, ax = plt.subplots(figsize=(4.0, 5.0))
-    lines = [draw_posture(ax, rd.stick_points(r, r.t_set), linewidth=2, label=r.label, **variant_style(r.key, i))
-             for i, r in enumerate(ok)]
-    set_stick_limits(ax, ok)
-    ax.axhline(0.0, color="saddlebrown", linewidth=1)
-    ax.set_xlabel("x (ventral) [m]")
-    ax.set_ylabel("z [m]")
-    ax.legend(loc="lower right")
+    fig, axes = stick_panels(len(ok), 8.0)
+    lines = []
+    for j, (ax, r) in enumerate(zip(axes, ok)):
+        start = rd.stick_points(r, r.t_set)
+        draw_posture(ax, start, color="gray", linestyle="--", linewidth=1)
+        lines.append(draw_posture(ax, start, linewidth=2.5, **variant_style(r.key, j)))
+        label_posture(ax, start)
+        set_stick_limits(ax, ok)
+        ax.axhline(0.0, color="saddlebrown", linewidth=1)
+        ax.set_xlabel("x (ventral) [m]")
+        ax.set_title(r.label)
+        if j == 0:
+            ax.set_ylabel("z [m]")
     t_max = max(r.t_end - r.t_set for r in ok)
+    clock = fig.suptitle("")
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
 
     def update(k):
         ts = t_max * k / max(frames - 1, 1)
         for line, r in zip(lines, ok):
             pts = rd.stick_points(r, r.t_set + min(ts, r.t_end - r.t_set))
             line.set_data([p[1] for p in pts], [p[2] for p in pts])
-        ax.set_title(f"t_sim = {ts:.3f} s")
+        clock.set_text(f"t_sim = t − t_SET = {ts:.3f} s")
         return lines
 
     anim = FuncAnimation(fig, update, frames=frames, blit=False)
-    anim.save(os.path.join(outdir, "stick_animation.gif"), writer=PillowWriter(fps=10), dpi=80)
+    anim.save(os.path.join(outdir, "stick_animation.gif"), writer=PillowWriter(fps=10), dpi=100)
     plt.close(fig)
     res.file = "stick_animation.gif"
     return res
@@ -498,9 +571,8 @@ def fig_stick_animation(runs, outdir, frames=40):
 def set_stick_limits(ax, runs):
     pts = [p for r in runs for t in (r.t_set, r.t_end) for p in rd.stick_points(r, t)]
     xs, zs = [p[1] for p in pts], [p[2] for p in pts]
-    pad = 0.1
-    ax.set_xlim(min(xs) - pad, max(xs) + pad)
-    ax.set_ylim(min(min(zs), 0.0) - 0.05, max(zs) + pad)
+    ax.set_xlim(min(xs) - STICK_LABEL_ROOM, max(xs) + 0.08)
+    ax.set_ylim(min(min(zs), 0.0) - 0.05, max(zs) + 0.08)
     ax.set_aspect("equal", adjustable="box")
 
 
