@@ -54,7 +54,8 @@ Options parseArguments(int argc, char** argv) {
       throw std::invalid_argument("unexpected argument '" + a + "'");
     }
   }
-  if (o.scenario.empty()) throw std::invalid_argument(o.command + " needs a scenario file");
+  if (o.scenario.empty())
+    throw std::invalid_argument(o.command + (o.command == "view" ? " needs a run folder" : " needs a scenario file"));
   if (o.jobs < 1) throw std::invalid_argument("--jobs must be at least 1");
   return o;
 }
