@@ -170,7 +170,8 @@ def fig02(runs, outdir):
     res = FigureResult("fig02", "Fig. 2: lordosis and sagittal flexion angle vs t_sim (nonlinear disc)",
                        "Lumbar lordosis angle L (A) and sagittal flexion angle S (B) of the nonlinear run (or the "
                        "first run when there is no nl run) over t_sim = t − t_SET. Left axis: the angle; right "
-                       "axis: its change relative to t_SET. The box gives the range (Table 3).",
+                       "axis: its change relative to t_SET. The box gives the range (Table 3). The paper gives no curve "
+                       "data: the marker is its end (Table 4 duration, our t_SET angle changed by its Table 3 range).",
                        "lordosis_rad, flexion_rad")
     ok, notes = split_runs(runs, [], ["lordosis_rad", "flexion_rad"])
     res.notes += [n for n in notes]
@@ -193,6 +194,19 @@ def fig02(runs, outdir):
     return res
 
 
+def paper_angle_end(run, col):
+    """(t_sim, angle in deg) where the paper's run of this variant ends: its duration (Table 4) and
+    our angle at t_SET changed by the paper's range (Table 3) -- lordosis down, flexion up. None
+    when the paper has no value for the variant. The paper gives end values, not curves."""
+    key = "lordosis" if col == "lordosis_rad" else "flexion"
+    rng = pv.TABLE3_RANGE_DEG.get(run.key, {}).get(key)
+    dur = pv.TABLE4_TIMES_S.get(run.key, {}).get("duration")
+    if rng is None or dur is None or not run.has(col):
+        return None
+    y0 = rd.value_at(run, col, run.t_set) * rd.RAD_TO_DEG
+    return dur, y0 - rng if key == "lordosis" else y0 + rng
+
+
 def angle_vs_time(ax, run, col, name, paper_range):
     if not run.has(col):
         no_data(ax, f"{col} missing")
@@ -207,6 +221,10 @@ def angle_vs_time(ax, run, col, name, paper_range):
     if paper_range is not None:
         text += f"\npaper {paper_range:.2f}°"
     ax.text(0.03, 0.95, text, transform=ax.transAxes, va="top", bbox={"fc": "white", "alpha": 0.8})
+    end = paper_angle_end(run, col)
+    if end:
+        ax.plot([end[0]], [end[1]], marker="D", markersize=8, color="tab:red", markeredgecolor="black",
+                linestyle="none", label="paper at t_sim,end (end value)")
     ax.legend(loc="lower right")
 
 
@@ -315,7 +333,8 @@ def fig06(runs, outdir):
     res = FigureResult("fig06", "Fig. 6: lordosis and sagittal flexion angles vs t_sim, all variants",
                        "A: lumbar lordosis angle, B: sagittal flexion angle, over t_sim = t − t_SET of each "
                        "variant (nl solid, linear variants dashed/dotted). Paper t_SET: nl, l_H 0.24 s; "
-                       "l_GM 0.17 s; l_M 0.31 s.",
+                       "l_GM 0.17 s; l_M 0.31 s. ◆: the paper's end of each variant (Table 4 duration, our t_SET "
+                       "angle changed by its Table 3 range); the paper gives end values, not curves.",
                        "lordosis_rad, flexion_rad")
     ok, notes = split_runs(runs, [], ["lordosis_rad", "flexion_rad"])
     res.notes += notes
@@ -327,8 +346,13 @@ def fig06(runs, outdir):
                           (axes[1], "flexion_rad", "sagittal flexion angle S")]:
         for i, run in enumerate(ok):
             if run.has(col):
+                style = variant_style(run.key, i)
                 ax.plot(rd.t_sim(run), rd.windowed(run, col) * rd.RAD_TO_DEG, linewidth=1.6,
-                        label=f"{run.label} (t_SET {run.t_set:.2f} s)", **variant_style(run.key, i))
+                        label=f"{run.label} (t_SET {run.t_set:.2f} s)", **style)
+                end = paper_angle_end(run, col)
+                if end:
+                    ax.plot([end[0]], [end[1]], marker="D", markersize=7, linestyle="none",
+                            color=style.get("color"), markeredgecolor="black")
         ax.set_ylabel(f"{name} [deg]")
         ax.legend(loc="best")
     axes[0].set_title("A")
