@@ -125,8 +125,16 @@ std::string sha256Hex(const std::string& bytes) {
 }
 
 void writeRunInfo(const std::string& dir, const Scenario& scenario, const std::string& dataDir) {
-  const std::string xml = formatScenario(scenario);
-  writeFile(dir + "/scenario.xml", xml);
+  std::string xml = formatScenario(scenario);
+  const std::string target = dir + "/scenario.xml";
+  if (!scenario.file.empty() && absolutePath(scenario.file) == absolutePath(target)) {
+    // The run reads this very file (`spinesim run DIR/scenario.xml --out DIR`, a study case): keep
+    // it as it is -- a study compares it to decide whether the case is done -- and hash its bytes.
+    std::ifstream in(target, std::ios::binary);
+    xml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } else {
+    writeFile(target, xml);
+  }
   Json j = Json::object();
   j["program"] = "spinesim";
   j["version"] = programVersion();

@@ -19,6 +19,7 @@ std::string programVersion();
 std::string sha256Hex(const std::string& bytes);
 
 // Writes DIR/scenario.xml and DIR/run.json; throws std::runtime_error naming the file it cannot write.
+// When the scenario was read from DIR/scenario.xml itself, that file is kept as it is.
 void writeRunInfo(const std::string& dir, const Scenario& scenario, const std::string& dataDir);
 
 }  // namespace spine

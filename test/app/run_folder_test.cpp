@@ -136,3 +136,19 @@ TEST_CASE("geometry.json draws L5..L1 as the cylinders of Eq. 3", "[pose_writer]
     CHECK(v.cyl_height > 0.02);   // a lumbar body is 2-4 cm high (Table 1 of the data)
   }
 }
+
+TEST_CASE("a run of DIR/scenario.xml into DIR keeps that file as it is", "[run_info]") {
+  // A study case (app/study) runs its own scenario.xml into its folder and compares the file later.
+  TempDir tmp("spinesim_runinplace");
+  const std::string dir = tmp.file("case");
+  std::filesystem::create_directory(dir);
+  const std::string text = std::string("<!-- written by a study -->\n") + kShortScenario;
+  writeFile(dir + "/scenario.xml", text);
+  const auto r = runSpinesim("run " + shellQuote(dir + "/scenario.xml") + " --out " + shellQuote(dir) + " --quiet",
+                             tmp.path());
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(readFile(dir + "/scenario.xml") == text);
+  const auto info = spine_test::JsonValue::parse(readFile(dir + "/run.json"));
+  CHECK(info["scenario_sha256"].string() == spine::sha256Hex(text));
+}
