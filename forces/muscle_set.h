@@ -92,6 +92,16 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
   MuscleReading read(const SimTK::State& s, int i) const;   // needs Stage::Velocity
   MuscleSignalValues signals(const SimTK::State& s) const;   // needs Stage::Velocity
   int firstZ() const { return int(m_z0); }                   // subsystem-local index of muscle 0's γ
+  int firstY(const SimTK::State& s) const {                  // index of muscle 0's γ in the state's Y
+    return int(s.getZStart()) + int(s.getZStart(m_forces.getMySubsystemIndex())) + int(m_z0);
+  }
+
+  // For an integrator's structured Jacobian (app/simulation/structured_jacobian.h): muscle i's
+  // states act on the bodies only through its tension, along fixed unit path forces.
+  // The tension each muscle applies (N, >= 0: an MTC does not push). Needs Stage::Velocity.
+  void appliedTensions(const SimTK::State& s, std::vector<double>& F) const;
+  // Adds the body forces of 1 N of tension in muscle i to `bodyForces`. Needs Stage::Velocity.
+  void addUnitTensionForces(const SimTK::State& s, int i, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
@@ -102,7 +112,7 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
  private:
   struct Evaluation;   // per-state results shared by calcForce and realizeAcceleration (cache entry)
   const Evaluation& evaluate(const SimTK::State& s) const;
-  struct Path { double length = 0, speed = 0; SimTK::Vec3 e_first; };
+  struct Path { double length = 0, speed = 0; SimTK::Vec3 e_first; };   // speed: only path() fills it
   Path path(const BodyKinematics& bk, int i) const;
   double activity(int i, double gamma, double l_ce) const;
 
@@ -129,7 +139,13 @@ class MuscleSet : public SimTK::Force::Custom::Implementation {
     // Spatial force on each path point's body per newton of MTC tension: muscle i owns entries
     // [m_unitStart[i], m_unitStart[i+1]).
     std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::SpatialVec>> unitForces;
+    std::vector<SimTK::Vec3> arms;       // per path point: from its body's origin, in G
+    std::vector<SimTK::Vec3> segments;   // per path point k < last: unit vector from k to k+1
   };
+  void calcSpeeds(const SimTK::State& s, const PathGeometry& g, std::vector<double>& speeds) const;
+  mutable PositionMemo m_positionMemo;          // q of m_memoGeometry
+  mutable std::vector<double> m_memoSpeeds;     // lengthening speeds at m_kinematicsMemo's (t, q, u)
+  mutable std::vector<SimTK::SpatialVec> m_bodyVelocities;
   std::shared_ptr<const PathGeometry> makeGeometry(const SimTK::State& s) const;
   mutable std::shared_ptr<const PathGeometry> m_memoGeometry;
   std::vector<size_t> m_unitStart;   // fixed by the paths' point counts

@@ -14,7 +14,7 @@
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
 #include "app/simulation/equilibrium.h"
-#include "app/simulation/integrators.h"
+#include "app/simulation/stepper.h"
 #include "app/simulation/key_results.h"
 #include "app/simulation/recorder.h"
 #include "forces/contact_set.h"
@@ -116,13 +116,14 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     writeRunInfo(opt.out_dir, sc, opt.data_dir);   // scenario.xml + run.json: the folder reproduces itself
     poses = std::make_unique<PoseWriter>(opt.out_dir, M);
   }
-  const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity;
+  // Dynamics at least: the muscles' readings are cached from that stage on; below it every one of
+  // the ~200 muscle reads of a row would evaluate all muscles again.
+  const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Dynamics;
 
   SimTK::State s0 = M.makeInitialState();
   const double initialResidual = spinalResidual(M, s0);   // N or N m: how static the start is
-  std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(sc.integrator, M.system, sc.accuracy, sc.max_step);
-  SimTK::TimeStepper ts(M.system, *integ);
-  ts.initialize(s0);
+  std::unique_ptr<Stepper> integ = makeStepper(M);   // app/simulation/stepper.h
+  integ->initialize(s0);
 
   const double tEnd = timeLimit(sc);
   const StopCondition* heel = heelStop(sc);
@@ -147,14 +148,16 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     keys.sample(s);
   };
 
-  long stepsBefore = 0, evalsBefore = 0;   // statistics of integrators replaced at t_SET
   auto finish = [&](bool ok, const std::string& reason, const std::string& msg) {
     res.ok = ok;
     res.end_reason = reason;
     res.message = msg;
     res.t_end = integ->getTime();
-    res.steps = stepsBefore + integ->getNumStepsTaken();
-    res.force_evaluations = evalsBefore + integ->getNumRealizations();
+    const StepperStatistics st = integ->statistics();
+    res.steps = st.steps;
+    res.force_evaluations = st.evaluations;
+    res.jacobians = st.jacobians;
+    res.factorizations = st.factorizations;
     res.wall_s = secondsSince(wall0);
     res.results = keys.summary(res.t_set);
     progress.done();
@@ -186,10 +189,15 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   record(integ->getState());
   // The last state that came out of a step finite: a failing state is often all NaN, or the
   // failure happened inside a step, so the element at fault shows only at this earlier state.
-  SimTK::State lastGood = integ->getState();
+  // Kept as time and Y: copying a whole State (all its cache) at every check was a quarter of a run.
+  double tGood = integ->getTime();
+  SimTK::Vector yGood = integ->getState().getY();
   auto cause = [&](const SimTK::State& s) {
     std::string d = diagnose(M, s);
     if (!stateIsFinite(s) || d.rfind("no element", 0) == 0) {
+      SimTK::State lastGood = integ->getState();
+      lastGood.setTime(tGood);
+      lastGood.updY() = yGood;
       const std::string g = diagnose(M, lastGood);
       if (g.rfind("no element", 0) != 0)
         d += "; at the last finite state (t = " + std::to_string(lastGood.getTime()) + " s): " + g;
@@ -201,7 +209,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   while (true) {
     const double tTarget = std::min({tNextOut, tNextCheck, tEnd});
     try {
-      ts.stepTo(tTarget);
+      integ->stepTo(tTarget);
     } catch (const std::exception& e) {
       const SimTK::State& s = integ->getState();
       return finish(false, "error", "integrator failed at t = " + std::to_string(s.getTime()) + " s: " + cause(s) +
@@ -211,14 +219,15 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     const double t = s.getTime();
     if (integ->isSimulationOver() && t < tTarget - 1e-12)
       return finish(false, "error", "integrator stopped at t = " + std::to_string(t) + " s: " +
-                                        integ->getTerminationReasonString(integ->getTerminationReason()) + "; " +
+                                        integ->terminationReason() + "; " +
                                         cause(s));
     if (!stateIsFinite(s))
       return finish(false, "error", "non-finite state at t = " + std::to_string(t) + " s: " + cause(s));
-    lastGood = s;
+    tGood = t;
+    yGood = s.getY();
     M.system.realize(s, SimTK::Stage::Velocity);
     recordFeedback(s);
-    progress.update(t, stepsBefore + integ->getNumStepsTaken(), settling ? "settling" : "running ",
+    progress.update(t, integ->statistics().steps, settling ? "settling" : "running ",
                     heel && opt.progress ? minHeelForce(M, s) : 0.0);
 
     if (t >= tNextCheck - 1e-12) {
@@ -242,10 +251,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
           if (M.stimulation) M.stimulation->setExperimentPhase(true);   // <stim phase="experiment">
           sSet.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);      // forces changed: recompute them
           M.system.realize(sSet, SimTK::Stage::Velocity);
-          stepsBefore += integ->getNumStepsTaken();
-          evalsBefore += integ->getNumRealizations();
           keys.markSettled(sSet);
-          ts.initialize(sSet);
+          integ->initialize(sSet);
           // A row at t_SET itself: the paper's "relative to t_SET" values start there.
           record(integ->getState());
           if (t >= tNextOut - 1e-12) tNextOut += dtOut;   // t_SET fell on the output grid
