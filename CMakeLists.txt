@@ -38,14 +38,11 @@ add_library(spine_app STATIC ${APP_SOURCES})
 target_include_directories(spine_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spine_app PUBLIC
   SPINE_DATA_DIR="${SPINE_DATA_DIR}" SPINE_SCRIPTS_DIR="${SPINE_SCRIPTS_DIR}")
-<<<<<<< HEAD
 # The program version in run.json: the project version and `git describe` at configure time.
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                 OUTPUT_VARIABLE SPINE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 set_property(SOURCE app/output/run_info.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              SPINE_VERSION="${PROJECT_VERSION}" SPINE_GIT_DESCRIBE="${SPINE_GIT_DESCRIBE}")
-target_link_libraries(spine_app PUBLIC spine_forces spine_anthropometry tinyxml2::tinyxml2 ${Simbody_LIBRARIES})
-=======
 
 # SUNDIALS' CVODE (Debian libsundials-dev) for the cvode integrator, linked statically with its
 # symbols kept out of the executables' dynamic symbol table: libSimTKmath exports its own, older
@@ -63,7 +60,6 @@ target_include_directories(spine_app PUBLIC ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(spine_app PUBLIC ${SUNDIALS_NVECSERIAL_LIBRARY} ${SUNDIALS_CVODE_LIBRARY} m
                       spine_forces spine_anthropometry tinyxml2::tinyxml2 ${Simbody_LIBRARIES})
 target_link_options(spine_app INTERFACE "LINKER:--exclude-libs,libsundials_cvode.a:libsundials_nvecserial.a")
->>>>>>> main
 
 add_executable(spinesim app/main.cpp)
 target_link_libraries(spinesim PRIVATE spine_app)

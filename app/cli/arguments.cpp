@@ -9,14 +9,9 @@ std::string usage() {
   return "usage:\n"
          "  spinesim run SCENARIO.xml [--out DIR] [--variant V] [--data DIR] [--quiet]\n"
          "  spinesim compare SCENARIO.xml [--out DIR] [--jobs N] [--no-report] [--data DIR]\n"
-<<<<<<< HEAD
          "  spinesim info SCENARIO.xml [--json] [--data DIR] [--muscles | --ligaments | --coordinates]\n"
-         "  spinesim bench SCENARIO.xml [--integrators cpodes,rk-merson,rk3,semi-explicit-euler2] [--time T]\n"
-         "  spinesim view RUN_DIR [--out FILE.html]   (3-D viewer page; default RUN_DIR/view.html)\n"
-=======
-         "  spinesim info SCENARIO.xml [--json] [--data DIR]\n"
          "  spinesim bench SCENARIO.xml [--integrators cvode,cpodes,rk-merson,rk3,semi-explicit-euler2] [--time T]\n"
->>>>>>> main
+         "  spinesim view RUN_DIR [--out FILE.html]   (3-D viewer page; default RUN_DIR/view.html)\n"
          "disc variants V: nonlinear, linear-GM, linear-H, linear-M\n";
 }
 
