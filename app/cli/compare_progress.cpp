@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -30,18 +31,24 @@ double lastRowTime(const std::string& dir) {
   return stop != row.c_str() && *stop == ',' ? t : -1;
 }
 
-pid_t waitWithProgress(int* status, const std::vector<ChildRun>& runs, bool show) {
+pid_t waitWithProgress(int* status, const std::vector<ChildRun>& runs, bool show,
+                       const std::function<bool()>& interrupted) {
   auto last = std::chrono::steady_clock::now();
   bool printed = false;
   while (true) {
-    const pid_t pid = ::waitpid(-1, status, show ? WNOHANG : 0);
+    if (interrupted()) {
+      if (printed) std::fprintf(stderr, "\r\033[K");
+      errno = EINTR;
+      return -1;
+    }
+    const pid_t pid = ::waitpid(-1, status, WNOHANG);   // polled: the progress line and interrupts
     if (pid != 0) {
       if (printed) std::fprintf(stderr, "\r\033[K");
       return pid;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last).count() < 1.0) continue;
+    if (!show || std::chrono::duration<double>(now - last).count() < 1.0) continue;
     last = now;
     std::string line;
     for (const ChildRun& r : runs) {

@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,8 +18,10 @@ struct ChildRun {
   enum class State { Waiting, Running, Done } state = State::Waiting;
 };
 
-// Waits for any child (like wait(2)); prints progress lines on stderr if `show`.
-pid_t waitWithProgress(int* status, const std::vector<ChildRun>& runs, bool show);
+// Waits for any child (like wait(2)); prints progress lines on stderr if `show`. Returns -1 with
+// errno = EINTR as soon as `interrupted()` is true (the caller then passes the signal on).
+pid_t waitWithProgress(int* status, const std::vector<ChildRun>& runs, bool show,
+                       const std::function<bool()>& interrupted);
 
 // Simulated time of the last complete row of DIR/timeseries.csv; < 0 if none yet.
 double lastRowTime(const std::string& dir);

@@ -1,19 +1,19 @@
 #include "app/simulation/runner.h"
 
-#include <sys/stat.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
+#include "app/output/checked_file.h"
+#include "app/output/run_folder.h"
 #include "app/output/pose_writer.h"
 #include "app/output/run_info.h"
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
 #include "app/simulation/equilibrium.h"
+#include "app/simulation/guards.h"
+#include "app/simulation/interrupt.h"
 #include "app/simulation/stepper.h"
 #include "app/simulation/key_results.h"
 #include "app/simulation/recorder.h"
@@ -30,18 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-void makeDirs(const std::string& dir) {
-  std::string path;
-  std::stringstream ss(dir);
-  std::string part;
-  if (!dir.empty() && dir[0] == '/') path = "/";
-  while (std::getline(ss, part, '/')) {
-    if (part.empty()) continue;
-    path += part + "/";
-    ::mkdir(path.c_str(), 0755);
-  }
 }
 
 double timeLimit(const Scenario& sc) {
@@ -106,7 +94,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   const Scenario& sc = M.scenario;
   RunResult res;
   const auto wall0 = Clock::now();
-  if (opt.write_files) makeDirs(opt.out_dir);
+  if (opt.write_files) claimRunFolder(opt.out_dir, summaryIdentity(sc));
 
   Recorder recorder(M);
   std::unique_ptr<TimeseriesWriter> writer;
@@ -139,6 +127,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   double holdStart = -1;
   bool heelArmed = false;
   KeyResults keys(M);
+  const PlausibilityGuards guards(M);
   Progress progress(opt.progress, tEnd, heel);
 
   auto record = [&](const SimTK::State& s) {
@@ -162,12 +151,21 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     res.results = keys.summary(res.t_set);
     progress.done();
     if (writer) {
-      if (sc.output.sto) writer->writeSto(sc.name);
-      else std::remove((opt.out_dir + "/timeseries.sto").c_str());   // not one of an earlier run
-      Json j = Json::object();
-      j["scenario"] = sc.name;
-      j["file"] = sc.file;
-      j["variant"] = toString(sc.discs.variant);
+      // A failed write ends the run as "output_error" (rows up to the failure are on disk).
+      std::string outputError = writer->error();
+      if (outputError.empty()) try {
+        if (sc.output.sto) writer->writeSto(sc.name);
+        else std::remove((opt.out_dir + "/timeseries.sto").c_str());   // not one of an earlier run
+      } catch (const OutputError& e) {
+        outputError = e.what();
+      }
+      if (!outputError.empty()) {
+        res.ok = false;
+        if (res.end_reason != "output_error" && !res.message.empty()) outputError = res.message + "; then " + outputError;
+        res.message = outputError;
+        res.end_reason = "output_error";
+      }
+      Json j = summaryIdentity(sc);
       j["t_end_s"] = res.t_end;
       j["end_reason"] = res.end_reason;
       j["message"] = res.message;
@@ -179,7 +177,7 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
       j["total_mass_kg"] = M.total_mass;
       j["initial_spine_residual"] = initialResidual;
       j["results"] = res.results;
-      std::ofstream(opt.out_dir + "/summary.json") << j.dump();
+      writeSummary(opt.out_dir, j);   // throws OutputError when even that fails
     }
     return res;
   };
@@ -208,19 +206,22 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   double tNextCheck = dtCheck;
   while (true) {
     const double tTarget = std::min({tNextOut, tNextCheck, tEnd});
+    std::string libraryText;   // what CPodes prints itself goes into the message, not raw to stderr
     try {
+      const StderrCapture capture(&libraryText);
       integ->stepTo(tTarget);
     } catch (const std::exception& e) {
       const SimTK::State& s = integ->getState();
       return finish(false, "error", "integrator failed at t = " + std::to_string(s.getTime()) + " s: " + cause(s) +
-                                        " (" + oneLine(e.what()) + ")");
+                                        " (" + oneLine(e.what()) + ")" + librarySaid(libraryText));
     }
     const SimTK::State& s = integ->getState();
     const double t = s.getTime();
     if (integ->isSimulationOver() && t < tTarget - 1e-12)
       return finish(false, "error", "integrator stopped at t = " + std::to_string(t) + " s: " +
                                         integ->terminationReason() + "; " +
-                                        cause(s));
+                                        cause(s) + librarySaid(libraryText));
+    if (!libraryText.empty()) std::fputs(libraryText.c_str(), stderr);   // warnings of a good step
     if (!stateIsFinite(s))
       return finish(false, "error", "non-finite state at t = " + std::to_string(t) + " s: " + cause(s));
     tGood = t;
@@ -229,6 +230,14 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     recordFeedback(s);
     progress.update(t, integ->statistics().steps, settling ? "settling" : "running ",
                     heel && opt.progress ? minHeelForce(M, s) : 0.0);
+    if (interruptRequested())
+      return finish(false, "interrupted", std::string("interrupted by ") + interruptSignalName() + " at t = " + std::to_string(t) + " s");
+    if (writer && writer->failed()) return finish(false, "output_error", writer->error());
+    if (const auto why = guards.check(s))
+      return finish(false, "implausible", "implausible state at t = " + std::to_string(t) + " s: " + *why);
+    if (guards.wallTimeExceeded(secondsSince(wall0)))
+      return finish(false, "wall_time_limit", "wall-time limit of " + std::to_string(sc.guards.wall_time) +
+                                                 " s reached at t = " + std::to_string(t) + " s (<guards wall_time>)");
 
     if (t >= tNextCheck - 1e-12) {
       tNextCheck += dtCheck;
