@@ -63,6 +63,11 @@ add_library(spine_app STATIC ${APP_SOURCES})
 target_include_directories(spine_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spine_app PUBLIC
   SPINE_DATA_DIR="${SPINE_DATA_DIR}" SPINE_SCRIPTS_DIR="${SPINE_SCRIPTS_DIR}" SPINESIM_VERSION="${PROJECT_VERSION}")
+# The program version in run.json: the project version and `git describe` at configure time.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE SPINE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set_property(SOURCE app/output/run_info.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SPINE_VERSION="${PROJECT_VERSION}" SPINE_GIT_DESCRIBE="${SPINE_GIT_DESCRIBE}")
 
 # SUNDIALS' CVODE (Debian libsundials-dev) for the cvode integrator, linked statically with its
 # symbols kept out of the executables' dynamic symbol table: libSimTKmath exports its own, older
@@ -121,3 +126,15 @@ if(SPINE_FUZZ)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# Tests outside Catch2: the browser tests (headless Chromium), the run-folder reproduction, the
+# documented examples and the install (test/app/tests.cmake).
+include(test/browser/tests.cmake)
+include(test/app/tests.cmake)
+
+# cmake --install build --prefix P: P/bin/spinesim finds P/share/spinesim/{data,scripts}
+# (app/cli/install_paths.h).
+install(TARGETS spinesim RUNTIME DESTINATION bin)
+install(DIRECTORY data/ DESTINATION share/spinesim/data)
+install(DIRECTORY scripts/ DESTINATION share/spinesim/scripts FILES_MATCHING PATTERN "*.py" PATTERN "*.html")
+install(DIRECTORY docs/ DESTINATION share/doc/spinesim)

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     if (o.command == "compare") return compareCommand(o);
     if (o.command == "info") return infoCommand(o);
     if (o.command == "bench") return benchCommand(o);
+    if (o.command == "view") return viewCommand(o);
     if (o.command == "version") {
       std::fputs(versionText().c_str(), stdout);
       return 0;

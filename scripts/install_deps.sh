@@ -7,8 +7,10 @@ set -euo pipefail
 # libsundials-dev: CVODE for the cvode integrator (app/simulation/cvode_stepper.h).
 # clang + libclang-rt-14-dev: the sanitizer (ASan, UBSan) and libFuzzer runtimes of the CI jobs
 # scripts/ci_sanitizers.sh and scripts/ci_fuzz.sh (docs/reliability.md).
+# libjs-three: three.js, inlined into the 3-D viewer page (scripts/viewer.py); chromium: headless
+# browser for the tests of the viewer and the report (test/browser).
 pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev catch2 libopenblas0-serial libsundials-dev python3 python3-matplotlib python3-numpy
-      slurmctld slurmd slurm-client munge clang libclang-rt-14-dev)
+      slurmctld slurmd slurm-client munge clang libclang-rt-14-dev libjs-three chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -36,6 +36,9 @@ const OptionSpec kOptions[] = {
     {"--no-report", nullptr, "do not write the comparison report"},
     {"--json", nullptr, "print the model summary as JSON"},
     {"--integrators", "LIST", "comma-separated: cvode, cpodes, rk-merson, rk3, semi-explicit-euler2 (default cvode,cpodes)"},
+    {"--muscles", nullptr, "list the muscles: name, group, region, F_max, l_CE,opt, path (the <stim target> names)"},
+    {"--ligaments", nullptr, "list the ligament lines: name, type, level, bodies"},
+    {"--coordinates", nullptr, "list the generalised coordinates (the q_ columns of timeseries.csv)"},
     {"--help", nullptr, "this help"},
 };
 
@@ -52,9 +55,11 @@ const std::vector<CommandSpec>& commands() {
       {"compare", "run the scenario for the four disc variants (DIR/<variant>/) and write the report (DIR/report/)",
        {"--out", "--jobs", "--no-report", "--data"}},
       {"info", "build the model and print its degrees of freedom, bodies, force elements and states",
-       {"--json", "--variant", "--data"}},
+       {"--json", "--variant", "--data", "--muscles", "--ligaments", "--coordinates"}},
       {"bench", "time the scenario with several integrators (no output files)",
        {"--integrators", "--time", "--variant", "--data"}},
+      {"view", "write the 3-D viewer page of a run folder (default RUN_DIR/view.html; scripts/viewer.py)",
+       {"--out"}},
   };
   return list;
 }
@@ -72,7 +77,7 @@ const OptionSpec* findOption(const std::string& name) {
 }
 
 std::string synopsis(const CommandSpec& c) {
-  std::string s = std::string("spinesim ") + c.name + " SCENARIO.xml";
+  std::string s = std::string("spinesim ") + c.name + (std::string(c.name) == "view" ? " RUN_DIR" : " SCENARIO.xml");
   for (const std::string& name : c.options) {
     const OptionSpec* o = findOption(name);
     s += " [" + name + (o->value ? std::string(" ") + o->value : "") + "]";
@@ -200,6 +205,10 @@ Options parseArguments(int argc, char** argv) {
     } else if (a == "--jobs") o.jobs = wholeNumber(a, v, 1, 64, "a number of parallel runs", o.command);
     else if (a == "--time") o.stop_time = positiveSeconds(a, v, o.command);
     else if (a == "--json") o.json = true;
+    else if (a == "--muscles" || a == "--ligaments" || a == "--coordinates") {
+      if (!o.info_list.empty()) bad("give one of --muscles, --ligaments, --coordinates", o.command);
+      o.info_list = a.substr(2);
+    }
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--no-report") o.report = false;
     else if (a == "--integrators") {
@@ -213,7 +222,8 @@ Options parseArguments(int argc, char** argv) {
       }
     }
   }
-  if (o.scenario.empty()) bad(o.command + " needs a scenario file: " + synopsis(*cmd), o.command);
+  if (o.scenario.empty())
+    bad(o.command + (o.command == "view" ? " needs a run folder: " : " needs a scenario file: ") + synopsis(*cmd), o.command);
   return o;
 }
 

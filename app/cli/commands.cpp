@@ -14,6 +14,9 @@
 #include <filesystem>
 #include <map>
 
+#include "app/cli/compare_progress.h"
+#include "app/cli/info_lists.h"
+#include "app/cli/install_paths.h"
 #include "app/model/model.h"
 #include "app/output/checked_file.h"
 #include "app/output/json_writer.h"
@@ -31,7 +34,7 @@ namespace spine::cli {
 
 namespace {
 
-std::string dataDir(const Options& o) { return o.data_dir.empty() ? std::string(SPINE_DATA_DIR) : o.data_dir; }
+std::string dataDir(const Options& o) { return o.data_dir.empty() ? installedDataDir() : o.data_dir; }
 
 // The scenario as read, with the command line's --variant and --time applied.
 Scenario loadScenario(const Options& o) {
@@ -100,6 +103,7 @@ int runCommand(const Options& o) {
   const Scenario sc = loadScenario(o);
   RunOptions ro;
   ro.out_dir = defaultOut(sc, o);
+  ro.data_dir = dataDir(o);
   ro.progress = !o.quiet && isatty(2);
   installInterruptHandlers();
   // Claimed before the model is built: a failure there must not leave an old summary standing.
@@ -147,6 +151,8 @@ int compareCommand(const Options& o) {
   // alone is passed on, so every run ends with its summary.
   installInterruptHandlers(false);
   bool forwarded = false;
+  std::vector<ChildRun> children;   // for the progress line (app/cli/compare_progress.h)
+  for (DiscVariant v : kAllVariants) children.push_back({toString(v), out + "/" + toString(v)});
   auto waitOne = [&]() {
     int status = 0;
     pid_t pid = -1;
@@ -156,10 +162,13 @@ int compareCommand(const Options& o) {
         for (const auto& kv : running) ::kill(kv.first, SIGTERM);
         forwarded = true;
       }
-      pid = ::waitpid(-1, &status, 0);
+      pid = waitWithProgress(&status, children, !o.quiet && isatty(2),
+                             [&] { return interruptRequested() && !forwarded; });
       if (pid >= 0 || errno != EINTR) break;
     }
     if (pid <= 0) return;
+    for (ChildRun& c : children)
+      if (c.name == running[pid]) c.state = ChildRun::State::Done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     std::printf("  %-10s %s\n", running[pid].c_str(), ok ? "done" : "FAILED (see its log.txt)");
     std::fflush(stdout);
@@ -178,6 +187,8 @@ int compareCommand(const Options& o) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw OutputError("cannot create folder " + dir + ": " + ec.message());
+    std::filesystem::remove(dir + "/timeseries.csv", ec);   // the progress line reads the new one
+    children[runDirs.size() - 1].state = ChildRun::State::Running;
     std::vector<std::string> argv = {self, "run", o.scenario, "--variant", name, "--out", dir, "--quiet"};
     if (!o.data_dir.empty()) argv.insert(argv.end(), {"--data", o.data_dir});
     running[spawn(argv, dir + "/log.txt")] = name;
@@ -190,9 +201,9 @@ int compareCommand(const Options& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("4 runs finished in %.1f wall s (%d failed)\n", wall, failures);
   if (o.report) {
-    std::vector<std::string> argv = {"python3", std::string(SPINE_SCRIPTS_DIR) + "/report.py", "--out", out + "/report"};
+    std::vector<std::string> argv = {"python3", installedScriptsDir() + "/report.py", "--out", out + "/report"};
     argv.insert(argv.end(), runDirs.begin(), runDirs.end());
-    std::printf("report: python3 %s/report.py --out %s/report ...\n", SPINE_SCRIPTS_DIR, out.c_str());
+    std::printf("report: python3 %s/report.py --out %s/report ...\n", installedScriptsDir().c_str(), out.c_str());
     std::fflush(stdout);
     int status = 0;
     const pid_t pid = spawn(argv, "");
@@ -212,6 +223,7 @@ int infoCommand(const Options& o) {
   auto model = buildModel(sc, dataDir(o));
   const Model& M = *model;
   const SimTK::State s = model->makeInitialState();
+  if (!o.info_list.empty()) return printInfoList(M, o.info_list, o.json);
   Json j = Json::object();
   j["scenario"] = sc.name;
   j["variant"] = toString(sc.discs.variant);

@@ -20,6 +20,7 @@ struct Options {
   double stop_time = -1;       // run/bench --time: simulated seconds (default: the scenario's stops)
   int jobs = 2;                // compare --jobs
   bool json = false;           // info --json
+  std::string info_list;       // info --muscles | --ligaments | --coordinates
   bool quiet = false;          // run --quiet: no progress line
   bool report = true;          // compare --no-report
   std::string self;            // argv[0], to start child runs
@@ -36,5 +37,6 @@ int runCommand(const Options& o);
 int compareCommand(const Options& o);
 int infoCommand(const Options& o);
 int benchCommand(const Options& o);
+int viewCommand(const Options& o);   // app/cli/view_command.cpp
 
 }  // namespace spine::cli

@@ -7,6 +7,8 @@
 
 #include "app/output/checked_file.h"
 #include "app/output/run_folder.h"
+#include "app/output/pose_writer.h"
+#include "app/output/run_info.h"
 #include "app/output/timeseries_writer.h"
 #include "app/simulation/diagnosis.h"
 #include "app/simulation/equilibrium.h"
@@ -54,14 +56,20 @@ double minHeelForce(const Model& M, const SimTK::State& s) {
 
 class Progress {
  public:
-  Progress(bool on, double tEnd) : m_on(on), m_tEnd(tEnd), m_t0(Clock::now()), m_last(m_t0) {}
-  void update(double t, long steps, const char* phase) {
+  Progress(bool on, double tEnd, const StopCondition* heel)
+      : m_on(on), m_tEnd(tEnd), m_heel(heel), m_t0(Clock::now()), m_last(m_t0) {}
+  // heelForce: the smaller heel force (N), for a run that ends at heel lift-off.
+  void update(double t, long steps, const char* phase, double heelForce) {
     if (!m_on) return;
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - m_last).count() < 1.0) return;
     m_last = now;
     const double wall = secondsSince(m_t0);
-    if (std::isfinite(m_tEnd))
+    if (m_heel)   // the expected end is the heel lift-off, not the safety time limit
+      std::fprintf(stderr, "\r  %s t = %.4f s until heel lift-off (heel force %.1f N, ends at %.1f N; "
+                   "at the latest t = %.3g s), %ld steps, %.1f wall s   ", phase, t, heelForce, m_heel->value,
+                   m_tEnd, steps, wall);
+    else if (std::isfinite(m_tEnd))
       std::fprintf(stderr, "\r  %s t = %.4f s of %.3f s (%3.0f%%), %ld steps, %.1f wall s   ", phase, t, m_tEnd,
                    100.0 * t / m_tEnd, steps, wall);
     else
@@ -75,6 +83,7 @@ class Progress {
  private:
   bool m_on;
   double m_tEnd;
+  const StopCondition* m_heel;
   Clock::time_point m_t0, m_last;
   bool m_printed = false;
 };
@@ -90,6 +99,11 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   Recorder recorder(M);
   std::unique_ptr<TimeseriesWriter> writer;
   if (opt.write_files) writer = std::make_unique<TimeseriesWriter>(opt.out_dir, recorder.columns());
+  std::unique_ptr<PoseWriter> poses;   // geometry.json + poses.csv for the 3-D viewer
+  if (opt.write_files) {
+    writeRunInfo(opt.out_dir, sc, opt.data_dir);   // scenario.xml + run.json: the folder reproduces itself
+    poses = std::make_unique<PoseWriter>(opt.out_dir, M);
+  }
   // Dynamics at least: the muscles' readings are cached from that stage on; below it every one of
   // the ~200 muscle reads of a row would evaluate all muscles again.
   const SimTK::Stage rowStage = recorder.needsAccelerations() ? SimTK::Stage::Acceleration : SimTK::Stage::Dynamics;
@@ -114,11 +128,12 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
   bool heelArmed = false;
   KeyResults keys(M);
   const PlausibilityGuards guards(M);
-  Progress progress(opt.progress, tEnd);
+  Progress progress(opt.progress, tEnd, heel);
 
   auto record = [&](const SimTK::State& s) {
     M.system.realize(s, rowStage);
     if (writer) writer->writeRow(recorder.row(s));
+    if (poses) poses->writeRow(s);
     keys.sample(s);
   };
 
@@ -139,7 +154,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
       // A failed write ends the run as "output_error" (rows up to the failure are on disk).
       std::string outputError = writer->error();
       if (outputError.empty()) try {
-        writer->writeSto(sc.name);
+        if (sc.output.sto) writer->writeSto(sc.name);
+        else std::remove((opt.out_dir + "/timeseries.sto").c_str());   // not one of an earlier run
       } catch (const OutputError& e) {
         outputError = e.what();
       }
@@ -215,7 +231,8 @@ RunResult runScenario(Model& M, const RunOptions& opt) {
     yGood = s.getY();
     M.system.realize(s, SimTK::Stage::Velocity);
     recordFeedback(s);
-    progress.update(t, integ->statistics().steps, settling ? "settling" : "running ");
+    progress.update(t, integ->statistics().steps, settling ? "settling" : "running ",
+                    heel && opt.progress ? minHeelForce(M, s) : 0.0);
     if (interruptRequested())
       return finish(false, "interrupted", std::string("interrupted by ") + interruptSignalName() + " at t = " + std::to_string(t) + " s");
     if (writer && writer->failed()) return finish(false, "output_error", writer->error());
