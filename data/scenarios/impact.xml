@@ -36,7 +36,7 @@
     <lock joint="hips"/>
   </locks>
   <ligaments enabled="true"/>
-  <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01"/>          <!-- App. 8: k = 4e5 N/m, k/v = 4e5 N s/m^2 -->
+  <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01" layout="heel-ball-toe"/>   <!-- App. 8: k = 4e5 N/m, k/v = 4e5 N s/m^2; heel, ball, toe -->
   <initial drop_height_mm="8" vz="0" spine_equilibrium="internal"/>  <!-- heels 8 mm up, at rest; spine balanced against the ligament pre-tension -->
   <integrator type="cvode" accuracy="1e-6" max_step="1e-4"/>   <!-- agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="false"/>                                  <!-- the fall starts at t = 0 -->

@@ -20,7 +20,7 @@
     <stim target="legs" value="0.05"/>
     <lambda kp="10" kd="0.5" delay="0" offset="0" signal="mtc"/>
   </muscles>
-  <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01"/>
+  <contact k="4e5" v="1.0" mu="0.8" v_slip="0.01" layout="heel-ball-toe"/>   <!-- heel, ball, toe (docs/model.md) -->
   <initial drop_height_mm="0" spine_equilibrium="gravity" contact_preload="true"/>
   <integrator type="cvode" accuracy="1e-4"/>   <!-- CVODE with the structured Jacobian; agreement with CPodes: test/validation/cvode_agreement_test.cpp -->
   <settle enabled="true" tolerance="0.05" hold="0.001" max_time="2"/>
