@@ -4,7 +4,9 @@
 # under the sanitizers. Leaks inside Debian's Simbody are suppressed by test/sanitizers/lsan.supp
 # (each entry with its reason); anything else fails the job. Also builds the fuzz targets
 # (scripts/ci_fuzz.sh runs them). JOBS (default 2) parallel compile jobs; SCENARIO_TIME (default
-# 0.05 s: past t_SET of the settling scenarios and the impact's touch-down) per shipped scenario.
+# 0.05 s: past the impact's touch-down and stance's and static_check's t_SET; flexion, which now
+# starts from the paper's drop, settles at 0.16 s, so its t_SET restart is covered by stance) per
+# shipped scenario.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"

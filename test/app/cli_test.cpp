@@ -194,51 +194,49 @@ TEST_CASE("cli: a diverging run exits with 1, names the time and the element, an
         std::string::npos);
 }
 
-// CPodes prints its own "[CPODES ERROR] ..." lines to stderr when it gives up; they used to come
-// raw ahead of spinesim's message. Now they are part of that one message. The shipped impact with
-// k = 1e300 N/m fails at touch-down: the 8 mm fall takes sqrt(2 * 0.008 m / g) = 40.4 ms.
-TEST_CASE("cli: an implicit integrator's own failure text is folded into the one message", "[cli]") {
-  TempDir dir("spinesim_cli");
+// The shipped impact with a hopeless contact stiffness, k = 1e300 N/m, run with `integrator`: it
+// must fail at touch-down, after the 8 mm fall of sqrt(2 * 0.008 m / g) = 40.4 ms.
+static ProcessResult runStiffImpact(const TempDir& dir, const std::string& integrator) {
   std::string xml = spine_test::readFile(spine_test::dataDir() + "/scenarios/impact.xml");
   const std::string k = "<contact k=\"4e5\"";
+  const std::string integ = "<integrator type=\"cvode\"";
   REQUIRE(xml.find(k) != std::string::npos);
-  xml.replace(xml.find(k), k.size(), "<contact k=\"1e300\"");
-  const std::string integ = "<integrator type=\"cvode\"";   // CPodes is the integrator that talks
   REQUIRE(xml.find(integ) != std::string::npos);
-  xml.replace(xml.find(integ), integ.size(), "<integrator type=\"cpodes\"");
+  xml.replace(xml.find(k), k.size(), "<contact k=\"1e300\"");
+  xml.replace(xml.find(integ), integ.size(), "<integrator type=\"" + integrator + "\"");
   writeFile(dir.file("k.xml"), xml);
-  const ProcessResult r =
-      runSpinesim("run " + shellQuote(dir.file("k.xml")) + " --quiet --out " + shellQuote(dir.file("out")), dir.path());
-  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  return runSpinesim("run " + shellQuote(dir.file("k.xml")) + " --quiet --out " + shellQuote(dir.file("out")), dir.path());
+}
+
+static void checkFailsAtTouchDown(const ProcessResult& r, const std::string& err) {
   REQUIRE(r.exited);
   CHECK(r.exit_code == 1);
+  std::smatch m;
+  REQUIRE(std::regex_search(err, m, std::regex("spinesim: integrator failed at t = ([0-9.]+) s: ")));
+  CHECK(std::stod(m[1]) == Approx(std::sqrt(2 * 0.008 / 9.80665)).margin(1e-3));
+}
+
+// CPodes prints its own "[CPODES ERROR] ..." lines to stderr when it gives up; they used to come
+// raw ahead of spinesim's message. Now they are part of that one message.
+TEST_CASE("cli: an implicit integrator's own failure text is folded into the one message", "[cli]") {
+  TempDir dir("spinesim_cli");
+  const ProcessResult r = runStiffImpact(dir, "cpodes");   // CPodes is the integrator that talks
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
   const std::vector<std::string> err = lines(r.err);
   REQUIRE(err.size() == 1);
   CHECK(err[0].find("[CPODES") == std::string::npos);
-  std::smatch m;
-  REQUIRE(std::regex_search(err[0], m, std::regex("^spinesim: integrator failed at t = ([0-9.]+) s: ")));
-  CHECK(std::stod(m[1]) == Approx(std::sqrt(2 * 0.008 / 9.80665)).margin(1e-3));
+  CHECK(err[0].rfind("spinesim: integrator failed at t = ", 0) == 0);
+  checkFailsAtTouchDown(r, err[0]);
   CHECK(err[0].find("(the integrator said: ") != std::string::npos);
 }
 
-// The cvode integrator on the same hopeless contact (k = 1e300 N/m) must fail at touch-down too,
-// not step on with ever smaller steps (app/simulation/cvode_stepper.cpp: at most 20000 steps per
-// interval, no step below 1e-12 s); the touch-down is at sqrt(2 * 0.008 m / g) = 40.4 ms.
+// The cvode integrator on the same contact must fail at touch-down too, not step on with ever
+// smaller steps (app/simulation/cvode_stepper.cpp: at most 20000 steps per interval, no step below
+// 1e-12 s).
 TEST_CASE("cli: the cvode integrator fails at touch-down on an absurdly stiff contact", "[cli]") {
   TempDir dir("spinesim_cli");
-  std::string xml = spine_test::readFile(spine_test::dataDir() + "/scenarios/impact.xml");
-  const std::string k = "<contact k=\"4e5\"";
-  REQUIRE(xml.find(k) != std::string::npos);
-  REQUIRE(xml.find("<integrator type=\"cvode\"") != std::string::npos);
-  xml.replace(xml.find(k), k.size(), "<contact k=\"1e300\"");
-  writeFile(dir.file("k.xml"), xml);
-  const ProcessResult r =
-      runSpinesim("run " + shellQuote(dir.file("k.xml")) + " --quiet --out " + shellQuote(dir.file("out")), dir.path());
+  const ProcessResult r = runStiffImpact(dir, "cvode");
   INFO("stdout: " << r.out << "\nstderr: " << r.err);
-  REQUIRE(r.exited);
-  CHECK(r.exit_code == 1);
-  std::smatch m;
-  REQUIRE(std::regex_search(r.err, m, std::regex("spinesim: integrator failed at t = ([0-9.]+) s: ")));
-  CHECK(std::stod(m[1]) == Approx(std::sqrt(2 * 0.008 / 9.80665)).margin(1e-3));
+  checkFailsAtTouchDown(r, r.err);
   CHECK(r.err.find("CVODE") != std::string::npos);
 }
